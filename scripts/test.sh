@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Build + every test: installs dependencies, builds (Release, asserts on), runs ctest.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/deps.sh
+bash scripts/build.sh
+cd build
+ctest --output-on-failure -j "$(nproc)" "$@"

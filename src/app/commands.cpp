@@ -1,0 +1,33 @@
+#include "app/commands.h"
+
+#include <memory>
+
+#include "app/validate_command.h"
+
+namespace gsph::app {
+
+namespace {
+struct CommandState {
+  ValidateOptions validate;
+};
+CommandState& state() {
+  static CommandState s;  // lives for the one parse of main(); not shared across threads
+  return s;
+}
+}  // namespace
+
+void register_commands(CLI::App& cli) {
+  CommandState& s = state();
+  CLI::App* validate = cli.add_subcommand("validate", "run validation cases; exit 1 if any fails");
+  validate->add_option("names", s.validate.names, "case names (default: all)");
+  validate->add_flag("--json", s.validate.json, "one JSON object per case");
+  validate->add_option("--report", s.validate.report_dir, "directory for CSV report files");
+}
+
+int run_selected(CLI::App& cli) {
+  CommandState& s = state();
+  if (cli.got_subcommand("validate")) return run_validate(s.validate);
+  return 2;
+}
+
+}  // namespace gsph::app

@@ -1,0 +1,8 @@
+add_library(gsph_core
+  errors.cpp
+  particle_set.cpp
+  settings_fields.cpp
+  progress.cpp
+)
+target_include_directories(gsph_core PUBLIC ${GSPH_SOURCE_DIR}/src)
+target_link_libraries(gsph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

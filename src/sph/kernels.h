@@ -1,0 +1,68 @@
+// SPH smoothing kernels with compact support radius h (design.md: h = 4r): cubic spline and
+// Wendland C2, value and gradient. Normalised so that the integral of W over R^3 is 1.
+#pragma once
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "core/types.h"
+
+namespace gsph::sph {
+
+enum class KernelType { cubic_spline, wendland_c2 };
+
+// The case-file names of the kernel types: "cubic_spline", "wendland_c2".
+const char* kernel_name(KernelType type);
+
+class Kernel {
+ public:
+  Kernel(KernelType type, double support_radius_m);
+
+  KernelType type() const { return type_; }
+  double support_radius_m() const { return h_; }
+  double value_at_zero() const { return w_zero_; }
+
+  // W(|r|, h) in 1/m^3; zero for |r| >= h.
+  double value(double distance_m) const {
+    const double q = distance_m / h_;
+    if (q >= 1.0) return 0.0;
+    if (type_ == KernelType::cubic_spline) {
+      // Monaghan 1992 cubic spline in SPlisHSPlasH's support-radius form, sigma = 8/(pi h^3).
+      if (q <= 0.5) return sigma_ * (6.0 * q * q * (q - 1.0) + 1.0);
+      const double f = 1.0 - q;
+      return sigma_ * 2.0 * f * f * f;
+    }
+    // Wendland 1995 C2 in 3D, sigma = 21/(2 pi h^3).
+    const double f = 1.0 - q;
+    return sigma_ * f * f * f * f * (1.0 + 4.0 * q);
+  }
+
+  // grad_i W(x_i - x_j): the gradient with respect to x_i, given r_ij = x_i - x_j. It points along
+  // r_ij times dW/dr < 0, i.e. from i towards j. Zero at r = 0 and for |r| >= h.
+  Vec3 gradient(const Vec3& r_ij) const {
+    const double r = r_ij.norm();
+    const double q = r / h_;
+    if (q >= 1.0 || r <= 1e-12 * h_) return Vec3::Zero();
+    return (derivative(q) / r) * r_ij;
+  }
+
+  // dW/dr at q = r/h (1/m^4).
+  double derivative(double q) const {
+    if (q >= 1.0) return 0.0;
+    if (type_ == KernelType::cubic_spline) {
+      if (q <= 0.5) return sigma_ * 6.0 * q * (3.0 * q - 2.0) / h_;
+      const double f = 1.0 - q;
+      return -sigma_ * 6.0 * f * f / h_;
+    }
+    const double f = 1.0 - q;
+    return -sigma_ * 20.0 * q * f * f * f / h_;
+  }
+
+ private:
+  KernelType type_;
+  double h_;
+  double sigma_;
+  double w_zero_;
+};
+
+}  // namespace gsph::sph

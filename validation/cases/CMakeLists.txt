@@ -1,0 +1,8 @@
+# The validation cases: setup + metrics + limits, shared by the GoogleTest suites and `gsph validate`.
+add_library(gsph_cases
+  case_result.cpp
+  registry.cpp
+  kernel_moments.cpp
+)
+target_include_directories(gsph_cases PUBLIC ${GSPH_SOURCE_DIR})
+target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io)

@@ -1,0 +1,57 @@
+// A validation case's outcome: named metrics, each with its limit and the source of that limit.
+// Shared by the GoogleTest suites and `gsph validate`, so that both judge by the same table.
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace gsph::validation {
+
+enum class Comparison { at_most, at_least, near };
+
+struct Metric {
+  std::string name;
+  double value = 0;
+  double limit = 0;   // at_most: value <= limit; at_least: value >= limit; near: |value-target| <= limit
+  double target = 0;  // only for Comparison::near
+  Comparison comparison = Comparison::at_most;
+  std::string source;  // where the limit comes from
+  bool report_only = false;  // measured and printed, never judged (e.g. a reported drift)
+
+  bool passed() const;
+};
+
+struct CaseResult {
+  std::string name;
+  std::vector<Metric> metrics;
+  std::vector<std::string> notes;  // extra report lines (e.g. files written)
+
+  bool passed() const;
+  void at_most(std::string metric, double value, double limit, std::string source);
+  void at_least(std::string metric, double value, double limit, std::string source);
+  void near(std::string metric, double value, double target, double tolerance, std::string source);
+  void report(std::string metric, double value, std::string source);
+};
+
+// Where a case may write its report files (CSV, plot data); empty = write nothing.
+struct CaseOptions {
+  std::string report_dir;
+};
+
+struct CaseEntry {
+  std::string name;
+  std::string description;
+  std::function<CaseResult(const CaseOptions&)> run;
+};
+
+// Every registered case, in report order.
+const std::vector<CaseEntry>& all_cases();
+
+// One JSON object on one line: {"case", "passed", "metrics": [{"name","value","limit","passed","source"}]}.
+std::string to_json_line(const CaseResult& result);
+// Human-readable table: "metric  measured  limit  pass  source" per line.
+std::string to_text(const CaseResult& result);
+// Writes the metric rows as CSV (name,value,comparison,limit,target,passed,source).
+void write_metrics_csv(const CaseResult& result, const std::string& path);
+
+}  // namespace gsph::validation

@@ -1,0 +1,3 @@
+gsph_add_test(core_test
+  SOURCES particle_set_test.cpp
+  LIBS gsph_core)
