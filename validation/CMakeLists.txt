@@ -10,6 +10,7 @@ function(gsph_add_test name)
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${GSPH_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     GSPH_SOURCE_DIR="${GSPH_SOURCE_DIR}" GSPH_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}

@@ -1,0 +1,311 @@
+#include "io/run_archive.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "core/errors.h"
+#include "io/atomic_file.h"
+#include "io/hdf5_file.h"
+
+namespace gsph::io {
+
+namespace {
+
+constexpr const char* kFramesDir = "run_frames";
+constexpr const char* kFormatTag = "gaussian_sph_fluid run archive 1";
+
+std::string frame_file_name(int frame) {
+  std::ostringstream name;
+  name << kFramesDir << "/frame_" << std::setw(6) << std::setfill('0') << frame << ".h5";
+  return name.str();
+}
+
+std::string step_group(int frame) { return "Step#" + std::to_string(frame); }
+
+template <class Get>
+std::vector<double> column(std::size_t n, Get&& get) {
+  std::vector<double> c(n);
+  for (std::size_t i = 0; i < n; ++i) c[i] = get(i);
+  return c;
+}
+
+void write_vec3s(hid_t g, const std::string& stem, const std::vector<Vec3>& v) {
+  for (int d = 0; d < 3; ++d)
+    h5::write_doubles(g, stem + std::to_string(d), column(v.size(), [&](std::size_t i) { return v[i][d]; }));
+}
+
+void write_mat3s(hid_t g, const std::string& stem, const std::vector<Mat3>& m) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      h5::write_doubles(g, stem + std::to_string(3 * r + c),
+                        column(m.size(), [&](std::size_t i) { return m[i](r, c); }));
+}
+
+std::vector<Vec3> read_vec3s(hid_t g, const std::string& stem, const std::string& file) {
+  std::vector<double> c[3];
+  for (int d = 0; d < 3; ++d) c[d] = h5::read_doubles(g, stem + std::to_string(d), file);
+  if (c[1].size() != c[0].size() || c[2].size() != c[0].size())
+    throw InputError(file + ": datasets " + stem + "0..2 differ in length");
+  std::vector<Vec3> v(c[0].size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = Vec3(c[0][i], c[1][i], c[2][i]);
+  return v;
+}
+
+std::vector<Mat3> read_mat3s(hid_t g, const std::string& stem, const std::string& file, std::size_t n) {
+  std::vector<Mat3> m(n);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) {
+      const std::vector<double> values = h5::read_doubles(g, stem + std::to_string(3 * r + c), file);
+      if (values.size() != n) throw InputError(file + ": dataset " + stem + " has the wrong length");
+      for (std::size_t i = 0; i < n; ++i) m[i](r, c) = values[i];
+    }
+  return m;
+}
+
+// The H5Part frame layout (design.md): positions as x y z; the 9 covariance entries as covariance_0..8.
+void write_frame_datasets(hid_t g, const ParticleSet& p) {
+  const std::size_t n = p.size();
+  const char* axis[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d)
+    h5::write_doubles(g, axis[d], column(n, [&](std::size_t i) { return p.position_m[i][d]; }));
+  write_vec3s(g, "velocity_", p.velocity_m_s);
+  h5::write_doubles(g, "density", p.density_kg_m3);
+  h5::write_doubles(g, "pressure", p.pressure_pa);
+  h5::write_doubles(g, "opacity", p.opacity);
+  write_mat3s(g, "covariance_", p.covariance_m2);
+  h5::write_uint32(g, "id", p.id);
+}
+
+void write_table(hid_t parent, const std::string& name, const Table& table) {
+  h5::Handle g = h5::create_group(parent, name);
+  std::string columns;
+  for (const std::string& c : table.columns) columns += (columns.empty() ? "" : "\n") + c;
+  h5::write_string(g.id(), "columns", columns);
+  for (std::size_t c = 0; c < table.columns.size(); ++c)
+    h5::write_doubles(g.id(), table.columns[c],
+                      column(table.rows.size(), [&](std::size_t r) { return table.rows[r][c]; }));
+}
+
+Table read_table_group(hid_t g, const std::string& file) {
+  Table table;
+  std::stringstream names(h5::read_string(g, "columns", file));
+  std::string name;
+  while (std::getline(names, name)) table.columns.push_back(name);
+  std::vector<std::vector<double>> columns;
+  for (const std::string& c : table.columns) columns.push_back(h5::read_doubles(g, c, file));
+  const std::size_t rows = columns.empty() ? 0 : columns[0].size();
+  for (const auto& c : columns)
+    if (c.size() != rows) throw InputError(file + ": table columns differ in length");
+  table.rows.assign(rows, std::vector<double>(columns.size()));
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t c = 0; c < columns.size(); ++c) table.rows[r][c] = columns[c][r];
+  return table;
+}
+
+void write_checkpoint_group(hid_t parent, const Checkpoint& cp) {
+  h5::Handle g = h5::create_group(parent, "checkpoint");
+  const ParticleSet& p = cp.fluid;
+  write_vec3s(g.id(), "position_", p.position_m);
+  write_vec3s(g.id(), "velocity_", p.velocity_m_s);
+  h5::write_doubles(g.id(), "mass", p.mass_kg);
+  h5::write_doubles(g.id(), "density", p.density_kg_m3);
+  h5::write_doubles(g.id(), "pressure", p.pressure_pa);
+  h5::write_doubles(g.id(), "kappa_density", p.kappa_density);
+  h5::write_doubles(g.id(), "kappa_divergence", p.kappa_divergence);
+  write_mat3s(g.id(), "covariance_", p.covariance_m2);
+  h5::write_doubles(g.id(), "opacity", p.opacity);
+  h5::write_floats(g.id(), "sh_coefficients", p.sh_coefficients);
+  if (!p.deformation.empty()) write_mat3s(g.id(), "deformation_", p.deformation);
+  h5::write_uint32(g.id(), "id", p.id);
+  h5::write_uint8(g.id(), "seeded", p.seeded);
+  h5::write_double_attribute(g.id(), "sh_degree", p.sh_degree);
+  h5::write_double_attribute(g.id(), "time_s", cp.time_s);
+  h5::write_double_attribute(g.id(), "step", static_cast<double>(cp.step));
+  h5::write_double_attribute(g.id(), "frames_written", cp.frames_written);
+  std::string names;
+  std::vector<double> values;
+  for (const auto& [name, value] : cp.scalars) {
+    names += (names.empty() ? "" : "\n") + name;
+    values.push_back(value);
+  }
+  h5::write_string(g.id(), "scalar_names", names);
+  h5::write_doubles(g.id(), "scalar_values", values);
+}
+
+}  // namespace
+
+RunArchive::RunArchive(std::string run_dir, ArchiveProvenance provenance)
+    : run_dir_(std::move(run_dir)), path_(run_dir_ + "/run.h5"), provenance_(std::move(provenance)) {
+  h5::silence_library_errors();
+  std::error_code ec;
+  std::filesystem::remove_all(run_dir_ + "/" + kFramesDir, ec);
+  std::filesystem::create_directories(run_dir_ + "/" + kFramesDir, ec);
+  if (ec) throw InputError(run_dir_ + ": cannot create " + kFramesDir + ": " + ec.message());
+}
+
+RunArchive::RunArchive(std::string run_dir, ArchiveProvenance provenance, KeepExisting)
+    : run_dir_(std::move(run_dir)), path_(run_dir_ + "/run.h5"), provenance_(std::move(provenance)) {
+  h5::silence_library_errors();
+}
+
+RunArchive RunArchive::resume(const std::string& run_dir) {
+  const ArchiveSummary summary = read_archive_summary(run_dir + "/run.h5");
+  if (!summary.has_checkpoint) throw InputError(run_dir + "/run.h5: holds no checkpoint to resume from");
+  RunArchive archive(run_dir,
+                     ArchiveProvenance{summary.case_json, summary.project_version, summary.library_versions},
+                     KeepExisting{});
+  for (std::size_t k = 0; k < summary.frame_times_s.size(); ++k)
+    if (summary.frame_steps[k] <= summary.checkpoint_step)
+      archive.frame_times_.push_back(summary.frame_times_s[k]);
+  return archive;
+}
+
+void RunArchive::add_frame(double time_s, long step, const ParticleSet& fluid, const Table& stats,
+                           const std::map<long, Table>& convergence, const Checkpoint& checkpoint) {
+  const int frame = frame_count();
+  const std::string file = run_dir_ + "/" + frame_file_name(frame);
+  const std::string temporary = temporary_path_for(file);
+  {
+    h5::Handle f = h5::create_file(temporary);
+    h5::Handle g = h5::create_group(f.id(), step_group(frame));
+    h5::write_double_attribute(g.id(), "TimeValue", time_s);
+    h5::write_double_attribute(g.id(), "step", static_cast<double>(step));
+    write_frame_datasets(g.id(), fluid);
+    if (H5Fflush(f.id(), H5F_SCOPE_GLOBAL) < 0) throw InputError(file + ": flush failed (disk full?)");
+  }
+  commit_temporary(temporary, file);
+  frame_times_.push_back(time_s);
+  write_master(stats, convergence, checkpoint);
+}
+
+void RunArchive::write_master(const Table& stats, const std::map<long, Table>& convergence,
+                              const Checkpoint& checkpoint) const {
+  const std::string temporary = temporary_path_for(path_);
+  {
+    h5::Handle f = h5::create_file(temporary);
+    for (int k = 0; k < frame_count(); ++k) {
+      const std::string target = frame_file_name(k);
+      const std::string object = "/" + step_group(k);
+      if (H5Lcreate_external(target.c_str(), object.c_str(), f.id(), step_group(k).c_str(),
+                             H5P_DEFAULT, H5P_DEFAULT) < 0)
+        throw InputError(path_ + ": cannot link frame " + std::to_string(k));
+    }
+    h5::Handle c = h5::create_group(f.id(), "case");
+    h5::write_string(c.id(), "format", kFormatTag);
+    h5::write_string(c.id(), "case_json", provenance_.case_json);
+    h5::write_string(c.id(), "project_version", provenance_.project_version);
+    h5::write_string(c.id(), "library_versions", provenance_.library_versions);
+    write_table(f.id(), "stats", stats);
+    h5::Handle conv = h5::create_group(f.id(), "convergence");
+    for (const auto& [step, table] : convergence) write_table(conv.id(), "step_" + std::to_string(step), table);
+    write_checkpoint_group(f.id(), checkpoint);
+    if (H5Fflush(f.id(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path_ + ": flush failed (disk full?)");
+  }
+  commit_temporary(temporary, path_);
+}
+
+ArchiveSummary read_archive_summary(const std::string& path) {
+  h5::silence_library_errors();
+  h5::Handle f = h5::open_file_read(path);
+  if (!h5::exists(f.id(), "case"))
+    throw InputError(path + ": an HDF5 file, but not a run archive of this program (no /case group)");
+  h5::Handle c = h5::open_group(f.id(), "case", path);
+  ArchiveSummary s;
+  if (!h5::exists(c.id(), "format") || h5::read_string(c.id(), "format", path) != kFormatTag)
+    throw InputError(path + ": an HDF5 file, but not a run archive of this program (format tag)");
+  s.case_json = h5::read_string(c.id(), "case_json", path);
+  s.project_version = h5::read_string(c.id(), "project_version", path);
+  s.library_versions = h5::read_string(c.id(), "library_versions", path);
+  for (int k = 0; h5::exists(f.id(), step_group(k)); ++k) {
+    if (H5Oexists_by_name(f.id(), step_group(k).c_str(), H5P_DEFAULT) <= 0)
+      throw InputError(path + ": frame file for " + step_group(k) + " is missing (keep run_frames/ beside run.h5)");
+    h5::Handle g = h5::open_group(f.id(), step_group(k), path);
+    s.frame_times_s.push_back(h5::read_double_attribute(g.id(), "TimeValue", path));
+    s.frame_steps.push_back(static_cast<long>(h5::read_double_attribute(g.id(), "step", path)));
+    if (k == 0) s.particle_count = h5::read_doubles(g.id(), "x", path).size();
+  }
+  s.stats = read_table(path, "/stats");
+  h5::Handle conv = h5::open_group(f.id(), "convergence", path);
+  for (const std::string& name : h5::child_names(conv.id()))
+    s.convergence_steps.push_back(std::stol(name.substr(5)));
+  s.has_checkpoint = h5::exists(f.id(), "checkpoint");
+  if (s.has_checkpoint) {
+    h5::Handle g = h5::open_group(f.id(), "checkpoint", path);
+    s.checkpoint_time_s = h5::read_double_attribute(g.id(), "time_s", path);
+    s.checkpoint_step = static_cast<long>(h5::read_double_attribute(g.id(), "step", path));
+  }
+  return s;
+}
+
+Table read_table(const std::string& path, const std::string& group) {
+  h5::silence_library_errors();
+  h5::Handle f = h5::open_file_read(path);
+  h5::Handle g = h5::open_group(f.id(), group, path);
+  return read_table_group(g.id(), path);
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  read_archive_summary(path);  // validates that this is one of our archives
+  h5::Handle f = h5::open_file_read(path);
+  h5::Handle g = h5::open_group(f.id(), "checkpoint", path);
+  Checkpoint cp;
+  ParticleSet& p = cp.fluid;
+  p.sh_degree = static_cast<int>(h5::read_double_attribute(g.id(), "sh_degree", path));
+  if (p.sh_degree < 0 || p.sh_degree > 3) throw InputError(path + ": checkpoint sh_degree out of range");
+  p.position_m = read_vec3s(g.id(), "position_", path);
+  const std::size_t n = p.position_m.size();
+  auto sized = [&](std::vector<double> v, const char* name) {
+    if (v.size() != n) throw InputError(path + ": checkpoint dataset " + std::string(name) + " has the wrong length");
+    return v;
+  };
+  p.velocity_m_s = read_vec3s(g.id(), "velocity_", path);
+  if (p.velocity_m_s.size() != n) throw InputError(path + ": checkpoint velocity has the wrong length");
+  p.mass_kg = sized(h5::read_doubles(g.id(), "mass", path), "mass");
+  p.density_kg_m3 = sized(h5::read_doubles(g.id(), "density", path), "density");
+  p.pressure_pa = sized(h5::read_doubles(g.id(), "pressure", path), "pressure");
+  p.kappa_density = sized(h5::read_doubles(g.id(), "kappa_density", path), "kappa_density");
+  p.kappa_divergence = sized(h5::read_doubles(g.id(), "kappa_divergence", path), "kappa_divergence");
+  p.covariance_m2 = read_mat3s(g.id(), "covariance_", path, n);
+  p.opacity = sized(h5::read_doubles(g.id(), "opacity", path), "opacity");
+  p.sh_coefficients = h5::read_floats(g.id(), "sh_coefficients", path);
+  if (p.sh_coefficients.size() != n * 3 * p.sh_coefficients_per_channel())
+    throw InputError(path + ": checkpoint sh_coefficients has the wrong length");
+  if (h5::exists(g.id(), "deformation_0")) p.deformation = read_mat3s(g.id(), "deformation_", path, n);
+  p.id = h5::read_uint32(g.id(), "id", path);
+  p.seeded = h5::read_uint8(g.id(), "seeded", path);
+  if (p.id.size() != n || p.seeded.size() != n) throw InputError(path + ": checkpoint id/seeded length");
+  cp.time_s = h5::read_double_attribute(g.id(), "time_s", path);
+  cp.step = static_cast<long>(h5::read_double_attribute(g.id(), "step", path));
+  cp.frames_written = static_cast<int>(h5::read_double_attribute(g.id(), "frames_written", path));
+  std::stringstream names(h5::read_string(g.id(), "scalar_names", path));
+  const std::vector<double> values = h5::read_doubles(g.id(), "scalar_values", path);
+  std::string name;
+  for (std::size_t k = 0; std::getline(names, name); ++k) {
+    if (k >= values.size()) throw InputError(path + ": checkpoint scalars are inconsistent");
+    cp.scalars[name] = values[k];
+  }
+  return cp;
+}
+
+ParticleSet read_frame(const std::string& path, int frame) {
+  h5::silence_library_errors();
+  h5::Handle f = h5::open_file_read(path);
+  h5::Handle g = h5::open_group(f.id(), step_group(frame), path);
+  ParticleSet p;
+  const std::vector<double> x = h5::read_doubles(g.id(), "x", path);
+  const std::vector<double> y = h5::read_doubles(g.id(), "y", path);
+  const std::vector<double> z = h5::read_doubles(g.id(), "z", path);
+  p.resize(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) p.position_m[i] = Vec3(x[i], y[i], z[i]);
+  p.velocity_m_s = read_vec3s(g.id(), "velocity_", path);
+  p.density_kg_m3 = h5::read_doubles(g.id(), "density", path);
+  p.pressure_pa = h5::read_doubles(g.id(), "pressure", path);
+  p.opacity = h5::read_doubles(g.id(), "opacity", path);
+  p.covariance_m2 = read_mat3s(g.id(), "covariance_", path, x.size());
+  p.id = h5::read_uint32(g.id(), "id", path);
+  return p;
+}
+
+}  // namespace gsph::io

@@ -1,0 +1,166 @@
+#include "io/vtk_series.h"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkUnsignedIntArray.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "core/errors.h"
+#include "io/atomic_file.h"
+#include "io/particle_fields.h"
+
+namespace gsph::io {
+
+namespace {
+
+vtkNew<vtkDoubleArray> make_array(const char* name, int components, std::size_t n) {
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  return a;
+}
+
+void set_matrix(vtkDoubleArray* a, std::size_t i, const Mat3& m) {
+  double row_major[9];
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) row_major[3 * r + c] = m(r, c);
+  a->SetTypedTuple(static_cast<vtkIdType>(i), row_major);
+}
+
+}  // namespace
+
+void write_vtp(const std::string& path, const ParticleSet& particles, const VtkFrameMeta& meta) {
+  const std::size_t n = particles.size();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(n));
+  vtkNew<vtkCellArray> vertices;
+  for (std::size_t i = 0; i < n; ++i) {
+    points->SetPoint(static_cast<vtkIdType>(i), particles.position_m[i].data());
+    const vtkIdType id = static_cast<vtkIdType>(i);
+    vertices->InsertNextCell(1, &id);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetVerts(vertices);
+
+  auto velocity = make_array("velocity", 3, n);
+  auto density = make_array("density", 1, n);
+  auto pressure = make_array("pressure", 1, n);
+  auto error = make_array("density_error", 1, n);
+  auto opacity = make_array("opacity", 1, n);
+  auto colour = make_array("colour", 3, n);
+  auto covariance = make_array("covariance", 9, n);
+  auto covariance_sqrt = make_array("covariance_sqrt", 9, n);
+  vtkNew<vtkDoubleArray> axes[3];
+  for (int k = 0; k < 3; ++k) {
+    const std::string name = "scale_axis_" + std::to_string(k);
+    axes[k]->SetName(name.c_str());
+    axes[k]->SetNumberOfComponents(3);
+    axes[k]->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  }
+  vtkNew<vtkUnsignedIntArray> ids;
+  ids->SetName("id");
+  ids->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  vtkNew<vtkUnsignedCharArray> seeded;
+  seeded->SetName("seeded");
+  seeded->SetNumberOfTuples(static_cast<vtkIdType>(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const vtkIdType t = static_cast<vtkIdType>(i);
+    velocity->SetTypedTuple(t, particles.velocity_m_s[i].data());
+    density->SetValue(t, particles.density_kg_m3[i]);
+    pressure->SetValue(t, particles.pressure_pa[i]);
+    error->SetValue(t, density_error(particles.density_kg_m3[i], meta.rest_density_kg_m3));
+    opacity->SetValue(t, particles.opacity[i]);
+    const Vec3 c = base_colour(particles, i);
+    colour->SetTypedTuple(t, c.data());
+    set_matrix(covariance, i, particles.covariance_m2[i]);
+    const PrincipalAxes p = principal_axes(particles.covariance_m2[i]);
+    set_matrix(covariance_sqrt, i, p.sqrt_covariance);
+    for (int k = 0; k < 3; ++k) axes[k]->SetTypedTuple(t, p.axes[k].data());
+    ids->SetValue(t, particles.id[i]);
+    seeded->SetValue(t, particles.seeded[i]);
+  }
+  vtkPointData* pd = poly->GetPointData();
+  for (vtkDataArray* a : {static_cast<vtkDataArray*>(velocity), static_cast<vtkDataArray*>(density),
+                          static_cast<vtkDataArray*>(pressure), static_cast<vtkDataArray*>(error),
+                          static_cast<vtkDataArray*>(ids), static_cast<vtkDataArray*>(opacity),
+                          static_cast<vtkDataArray*>(colour), static_cast<vtkDataArray*>(covariance),
+                          static_cast<vtkDataArray*>(covariance_sqrt),
+                          static_cast<vtkDataArray*>(axes[0]), static_cast<vtkDataArray*>(axes[1]),
+                          static_cast<vtkDataArray*>(axes[2]), static_cast<vtkDataArray*>(seeded)})
+    pd->AddArray(a);
+  pd->SetActiveVectors("velocity");
+  pd->SetActiveScalars("density");
+  pd->SetActiveTensors("covariance");
+
+  vtkNew<vtkDoubleArray> time;
+  time->SetName("TimeValue");
+  time->InsertNextValue(meta.time_s);
+  vtkNew<vtkDoubleArray> step;
+  step->SetName("step");
+  step->InsertNextValue(static_cast<double>(meta.step));
+  vtkNew<vtkStringArray> name;
+  name->SetName("case_name");
+  name->InsertNextValue(meta.case_name);
+  poly->GetFieldData()->AddArray(time);
+  poly->GetFieldData()->AddArray(step);
+  poly->GetFieldData()->AddArray(name);
+
+  const std::string temporary = temporary_path_for(path);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(temporary.c_str());
+  writer->SetInputData(poly);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) {
+    std::remove(temporary.c_str());
+    throw InputError(path + ": VTK could not write the file (directory writable? disk full?)");
+  }
+  commit_temporary(temporary, path);
+}
+
+VtkSeries::VtkSeries(std::string dir, std::string name)
+    : dir_(std::move(dir)), name_(std::move(name)), pvd_path_(dir_ + "/" + name_ + ".pvd") {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw InputError(dir_ + ": cannot create the output directory: " + ec.message());
+}
+
+void VtkSeries::write_frame(const ParticleSet& particles, const VtkFrameMeta& meta) {
+  std::ostringstream file;
+  file << name_ << '_' << std::setw(6) << std::setfill('0') << entries_.size() << ".vtp";
+  write_vtp(dir_ + "/" + file.str(), particles, meta);
+  entries_.push_back({meta.time_s, file.str()});
+  write_pvd();
+}
+
+void VtkSeries::write_pvd() const {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n"
+      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "  <Collection>\n";
+  out << std::setprecision(17);  // full precision: times round-trip exactly
+  for (const Entry& e : entries_)
+    out << "    <DataSet timestep=\"" << e.time_s << "\" group=\"\" part=\"0\" file=\"" << e.file
+        << "\"/>\n";
+  out << "  </Collection>\n</VTKFile>\n";
+  write_file_atomically(pvd_path_, out.str());
+}
+
+}  // namespace gsph::io
