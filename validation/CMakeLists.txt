@@ -18,6 +18,7 @@ function(gsph_add_test name)
 endfunction()
 
 add_subdirectory(cases)
+add_subdirectory(paraview)
 foreach(module core sph gaussian render reference io sim app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
