@@ -8,7 +8,7 @@
 #include "core/errors.h"
 #include "io/ply_reader.h"
 #include "io/ply_writer.h"
-#include "validation/io/ply_test_cloud.h"
+#include "ply_test_cloud.h"
 
 namespace gsph::io {
 namespace {

@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "io/ply_writer.h"
-#include "validation/io/ply_test_cloud.h"
+#include "ply_test_cloud.h"
 
 namespace gsph::io {
 namespace {
