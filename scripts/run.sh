@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The main job: installs dependencies, builds, and runs the bundled default case
+# (cases/default.json) into runs/default/. Extra arguments go to `gsph run`
+# (e.g. --set time.end_time_s=0.5, or another -o DIR).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/deps.sh
+bash scripts/build.sh
+out=runs/default
+for arg in "$@"; do
+  [ "$arg" = "-o" ] && out=""
+done
+if [ -n "$out" ]; then
+  build/src/app/gsph run cases/default.json -o "$out" "$@"
+  echo "results: $out (summary.json, stats.csv, run.h5, vtk/series.pvd, frames/)"
+else
+  build/src/app/gsph run cases/default.json "$@"
+fi
