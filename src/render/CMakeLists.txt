@@ -1,0 +1,9 @@
+add_library(gsph_render
+  camera.cpp
+  projection.cpp
+  color_correction.cpp
+  rasterizer.cpp
+  png_image.cpp
+  render_settings.cpp
+)
+target_link_libraries(gsph_render PUBLIC gsph_core gsph_gaussian gsph_io PNG::PNG)

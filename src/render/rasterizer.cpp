@@ -1,0 +1,183 @@
+// Tile binning, per-tile depth sort and front-to-back compositing (see rasterizer.h).
+#include "render/rasterizer.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+
+#include "core/errors.h"
+#include "gaussian/spherical_harmonics.h"
+#include "render/projection.h"
+
+namespace gsph::render {
+namespace {
+
+constexpr int kTilePixels = kTileSize * kTileSize;
+
+// Pixel box (inclusive) outside which a Gaussian's alpha is certainly below 1/255, so skipping
+// those pixels changes nothing. alpha >= 1/255 needs d^T conic d <= 2 ln(255 o), and then
+// |dx| <= sqrt(2 ln(255 o) cov_xx) (the extent of that ellipse). One pixel of margin covers the
+// float rounding of the bound; a pixel that is inside the box is tested by the exact rule.
+struct PixelBox {
+  int x_min, y_min, x_max, y_max;
+};
+PixelBox reach_box(const ProjectedGaussian& g) {
+  const float level = 2.0f * std::log(255.0f * g.opacity);
+  if (!(level > 0.0f)) return {0, 0, -1, -1};  // opacity < 1/255: contributes nowhere
+  const float reach_x = std::sqrt(level * g.cov_xx) * 1.001f + 1.0f;
+  const float reach_y = std::sqrt(level * g.cov_yy) * 1.001f + 1.0f;
+  auto lo = [](float v) { return int(std::max(-1.0f, std::floor(v))); };
+  auto hi = [](float v, int limit) { return int(std::min(float(limit), std::ceil(v))); };
+  return {lo(g.x_px - reach_x), lo(g.y_px - reach_y), hi(g.x_px + reach_x, 1 << 30),
+          hi(g.y_px + reach_y, 1 << 30)};
+}
+
+struct TileLists {
+  std::vector<std::size_t> begin;  // [n_tiles + 1] offsets into entries
+  std::vector<Index> entries;      // Gaussian indices, per tile sorted by (depth, index)
+};
+
+// Bins every visible Gaussian into the tiles of its rectangle, then sorts each tile front to back.
+// Ties in depth keep index order, as the reference's stable radix sort over index-ordered keys.
+TileLists bin_and_sort(const std::vector<ProjectedGaussian>& projected, const TileGrid& grid) {
+  const std::size_t n_tiles = std::size_t(grid.tiles_x) * grid.tiles_y;
+  TileLists lists;
+  lists.begin.assign(n_tiles + 1, 0);
+  for (const ProjectedGaussian& g : projected) {
+    if (!g.visible) continue;
+    for (int ty = g.tiles.y_begin; ty < g.tiles.y_end; ++ty)
+      for (int tx = g.tiles.x_begin; tx < g.tiles.x_end; ++tx) ++lists.begin[ty * grid.tiles_x + tx + 1];
+  }
+  std::partial_sum(lists.begin.begin(), lists.begin.end(), lists.begin.begin());
+  lists.entries.resize(lists.begin.back());
+  std::vector<std::size_t> cursor(lists.begin.begin(), lists.begin.end() - 1);
+  for (std::size_t i = 0; i < projected.size(); ++i) {
+    const ProjectedGaussian& g = projected[i];
+    if (!g.visible) continue;
+    for (int ty = g.tiles.y_begin; ty < g.tiles.y_end; ++ty)
+      for (int tx = g.tiles.x_begin; tx < g.tiles.x_end; ++tx)
+        lists.entries[cursor[ty * grid.tiles_x + tx]++] = Index(i);
+  }
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t tile = 0; tile < std::ptrdiff_t(n_tiles); ++tile) {
+    auto first = lists.entries.begin() + lists.begin[tile];
+    auto last = lists.entries.begin() + lists.begin[tile + 1];
+    std::sort(first, last, [&](Index a, Index b) {
+      return projected[a].depth_m < projected[b].depth_m ||
+             (projected[a].depth_m == projected[b].depth_m && a < b);
+    });
+  }
+  return lists;
+}
+
+// Composites one tile: for each pixel, Gaussians in list order; alpha by splat_alpha, stop before
+// T would drop below 1e-4, C += c alpha T; then C + T background. The loop runs Gaussian-outer,
+// pixel-inner, which gives each pixel the same sequence of operations as a per-pixel loop.
+void composite_tile(int tile_x, int tile_y, const std::vector<ProjectedGaussian>& projected,
+                    const std::vector<Eigen::Vector3f>& colors, std::span<const Index> list,
+                    const Eigen::Vector3f& background, Image& image) {
+  const int x0 = tile_x * kTileSize, y0 = tile_y * kTileSize;
+  const int x1 = std::min(x0 + kTileSize, image.width_px), y1 = std::min(y0 + kTileSize, image.height_px);
+  const int tile_w = x1 - x0;
+  std::array<float, kTilePixels> transmittance;
+  std::array<float, 3 * kTilePixels> color_sum{};
+  std::array<bool, kTilePixels> done{};
+  transmittance.fill(1.0f);
+  int remaining = tile_w * (y1 - y0);
+  for (const Index i : list) {
+    if (remaining == 0) break;
+    const ProjectedGaussian& g = projected[i];
+    const PixelBox box = reach_box(g);
+    const int bx0 = std::max(x0, box.x_min), bx1 = std::min(x1 - 1, box.x_max);
+    const int by0 = std::max(y0, box.y_min), by1 = std::min(y1 - 1, box.y_max);
+    const Eigen::Vector3f& c = colors[i];
+    for (int y = by0; y <= by1; ++y) {
+      for (int x = bx0; x <= bx1; ++x) {
+        const int p = (y - y0) * tile_w + (x - x0);
+        if (done[p]) continue;
+        const float alpha = splat_alpha(g, float(x), float(y));
+        if (alpha == 0.0f) continue;
+        const float test_t = transmittance[p] * (1.0f - alpha);
+        if (test_t < kMinTransmittance) {
+          done[p] = true;
+          --remaining;
+          continue;
+        }
+        const float weight = alpha * transmittance[p];
+        color_sum[3 * p] += c.x() * weight;
+        color_sum[3 * p + 1] += c.y() * weight;
+        color_sum[3 * p + 2] += c.z() * weight;
+        transmittance[p] = test_t;
+      }
+    }
+  }
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const int p = (y - y0) * tile_w + (x - x0);
+      const std::size_t pixel = std::size_t(y) * image.width_px + x;
+      for (int ch = 0; ch < 3; ++ch)
+        image.rgb[3 * pixel + ch] = color_sum[3 * p + ch] + transmittance[p] * background[ch];
+      image.alpha[pixel] = 1.0f - transmittance[p];
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3f> view_dependent_colors(const ParticleSet& particles, const Camera& camera,
+                                                   const ColorCorrectionSettings& correction) {
+  const std::size_t n = particles.size();
+  const int degree = particles.sh_degree;
+  const std::size_t stride = 3 * std::size_t(particles.sh_coefficients_per_channel());
+  GSPH_CHECK(particles.sh_coefficients.size() == n * stride,
+             "sh_coefficients must hold [n][(sh_degree+1)^2][3] floats");
+  const Vec3 eye = camera.position_m();
+  std::vector<Eigen::Vector3f> colors(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(n); ++i) {
+    const Eigen::Vector3f direction = (particles.position_m[i] - eye).normalized().cast<float>();
+    const Eigen::Vector3f raw =
+        gaussian::sh_to_color(degree, particles.sh_coefficients.data() + i * stride, direction);
+    colors[i] = correct_color(raw, correction);
+  }
+  return colors;
+}
+
+Image rasterize(const ParticleSet& particles, const Camera& camera, const RasterizeSettings& settings,
+                std::span<const Eigen::Vector3f> precomputed_colors) {
+  const std::size_t n = particles.size();
+  GSPH_CHECK(camera.width_px > 0 && camera.height_px > 0, "camera image size must be positive");
+  GSPH_CHECK(precomputed_colors.empty() || precomputed_colors.size() == n,
+             "precomputed_colors must be empty or hold one colour per particle");
+  std::vector<ProjectedGaussian> projected(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(n); ++i)
+    projected[i] = project_gaussian(camera, particles.position_m[i], particles.covariance_m2[i],
+                                    particles.opacity[i]);
+  const std::vector<Eigen::Vector3f> colors =
+      precomputed_colors.empty()
+          ? view_dependent_colors(particles, camera, settings.color_correction)
+          : std::vector<Eigen::Vector3f>(precomputed_colors.begin(), precomputed_colors.end());
+
+  const TileGrid grid = tile_grid(camera);
+  const TileLists lists = bin_and_sort(projected, grid);
+  Image image;
+  image.width_px = camera.width_px;
+  image.height_px = camera.height_px;
+  image.rgb.resize(3 * std::size_t(image.width_px) * image.height_px);
+  image.alpha.resize(std::size_t(image.width_px) * image.height_px);
+  const std::ptrdiff_t n_tiles = std::ptrdiff_t(grid.tiles_x) * grid.tiles_y;
+  // Dynamic scheduling balances uneven tiles; it does not affect the result, because every tile is
+  // composited by one thread with no shared accumulation.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::ptrdiff_t tile = 0; tile < n_tiles; ++tile) {
+    const std::span<const Index> list(lists.entries.data() + lists.begin[tile],
+                                      lists.begin[tile + 1] - lists.begin[tile]);
+    composite_tile(int(tile % grid.tiles_x), int(tile / grid.tiles_x), projected, colors, list,
+                   settings.background, image);
+  }
+  return image;
+}
+
+}  // namespace gsph::render
