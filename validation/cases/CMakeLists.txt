@@ -3,6 +3,10 @@ add_library(gsph_cases
   case_result.cpp
   registry.cpp
   kernel_moments.cpp
+  covariance_lattice.cpp
+  covariance_shear.cpp
+  covariance_rotation.cpp
+  covariance_stretch.cpp
 )
 target_include_directories(gsph_cases PUBLIC ${GSPH_SOURCE_DIR})
-target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io)
+target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian)

@@ -1,4 +1,7 @@
 #include "validation/cases/case_result.h"
+#include "validation/cases/covariance_rotation.h"
+#include "validation/cases/covariance_shear.h"
+#include "validation/cases/covariance_stretch.h"
 #include "validation/cases/kernel_moments.h"
 
 namespace gsph::validation {
@@ -6,6 +9,12 @@ namespace gsph::validation {
 const std::vector<CaseEntry>& all_cases() {
   static const std::vector<CaseEntry> cases = {
       {"kernel_moments", "continuum and lattice moments of the SPH kernels", run_kernel_moments},
+      {"covariance_shear", "Sigma under simple shear: exact integrators, SPH gradient bias",
+       run_covariance_shear},
+      {"covariance_rotation", "Sigma under rigid rotation: implicit Euler closed form, orders",
+       run_covariance_rotation},
+      {"covariance_stretch", "det Sigma under trace-free strain: second-order volume change",
+       run_covariance_stretch},
   };
   return cases;
 }

@@ -1,3 +1,4 @@
 gsph_add_test(gaussian_test
   SOURCES spherical_harmonics_test.cpp
-  LIBS gsph_gaussian)
+    covariance_test.cpp velocity_gradient_test.cpp covariance_update_test.cpp covariance_cases_test.cpp
+  LIBS gsph_gaussian gsph_cases gsph_io)

@@ -1,0 +1,22 @@
+// Runs the kinematic covariance validation cases (issue 4: shear, rotation, stretch) and fails for
+// every metric over its limit; the limits and their sources are in validation/cases/covariance_*.cpp.
+#include <gtest/gtest.h>
+
+#include "validation/cases/covariance_rotation.h"
+#include "validation/cases/covariance_shear.h"
+#include "validation/cases/covariance_stretch.h"
+#include "validation/cases/expect_case.h"
+
+namespace gsph::validation {
+namespace {
+
+TEST(CovarianceShear, AllMetricsPass) { expect_all_metrics_pass(run_covariance_shear({build_report_dir()})); }
+TEST(CovarianceRotation, AllMetricsPass) {
+  expect_all_metrics_pass(run_covariance_rotation({build_report_dir()}));
+}
+TEST(CovarianceStretch, AllMetricsPass) {
+  expect_all_metrics_pass(run_covariance_stretch({build_report_dir()}));
+}
+
+}  // namespace
+}  // namespace gsph::validation
