@@ -2,5 +2,6 @@ add_executable(gsph
   main.cpp
   commands.cpp
   validate_command.cpp
+  render_command.cpp
 )
-target_link_libraries(gsph PRIVATE gsph_cases gsph_io CLI11::CLI11)
+target_link_libraries(gsph PRIVATE gsph_render gsph_cases gsph_io CLI11::CLI11)

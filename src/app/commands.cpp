@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "app/render_command.h"
 #include "app/validate_command.h"
 
 namespace gsph::app {
@@ -9,6 +10,7 @@ namespace gsph::app {
 namespace {
 struct CommandState {
   ValidateOptions validate;
+  RenderCommandOptions render;
 };
 CommandState& state() {
   static CommandState s;  // lives for the one parse of main(); not shared across threads
@@ -18,6 +20,7 @@ CommandState& state() {
 
 void register_commands(CLI::App& cli) {
   CommandState& s = state();
+  add_render_command(cli, s.render);
   CLI::App* validate = cli.add_subcommand("validate", "run validation cases; exit 1 if any fails");
   validate->add_option("names", s.validate.names, "case names (default: all)");
   validate->add_flag("--json", s.validate.json, "one JSON object per case");
@@ -26,6 +29,7 @@ void register_commands(CLI::App& cli) {
 
 int run_selected(CLI::App& cli) {
   CommandState& s = state();
+  if (cli.got_subcommand("render")) return run_render(s.render);
   if (cli.got_subcommand("validate")) return run_validate(s.validate);
   return 2;
 }

@@ -1,6 +1,7 @@
 // Camera builders: NeRF-Synthetic transforms, look-at and orbit (see camera.h for conventions).
 #include "render/camera.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -112,6 +113,26 @@ Camera orbit_camera(const OrbitCameraSettings& orbit, int frame_index, int width
                       std::sin(elevation) * up;
   return look_at_camera(orbit.centre_m + orbit.radius_m * offset, orbit.centre_m, up,
                         orbit.fov_x_deg * degree, width_px, height_px);
+}
+
+OrbitCameraSettings fit_orbit_to_points(OrbitCameraSettings orbit, const std::vector<Vec3>& points_m,
+                                        int width_px, int height_px, double margin) {
+  if (points_m.empty()) return orbit;
+  Vec3 lo = points_m.front(), hi = points_m.front();
+  for (const Vec3& p : points_m) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  orbit.centre_m = 0.5 * (lo + hi);
+  double bounding_radius = 0;
+  for (const Vec3& p : points_m) bounding_radius = std::max(bounding_radius, (p - orbit.centre_m).norm());
+  // A sphere of radius R at distance d subtends half-angle asin(R/d): choose d so that it equals
+  // the narrower half field of view.
+  const double tan_half_x = std::tan(0.5 * orbit.fov_x_deg * std::numbers::pi / 180);
+  const double tan_half_narrow = tan_half_x * std::min(1.0, double(height_px) / width_px);
+  const double half_narrow = std::atan(tan_half_narrow);
+  orbit.radius_m = (1 + margin) * std::max(bounding_radius, 1e-9) / std::sin(half_narrow);
+  return orbit;
 }
 
 }  // namespace gsph::render

@@ -84,4 +84,10 @@ void visit_fields(V& v, OrbitCameraSettings& s) {
 // The orbit camera of frame `frame_index` (azimuth + frame_index * azimuth_step_deg).
 Camera orbit_camera(const OrbitCameraSettings& orbit, int frame_index, int width_px, int height_px);
 
+// `orbit` with centre_m at the centre of the points' bounding box and radius_m such that the
+// sphere around it holding every point fills the narrower field of view with `margin` (0.1 = 10 %)
+// to spare. Empty `points_m` leaves `orbit` unchanged.
+OrbitCameraSettings fit_orbit_to_points(OrbitCameraSettings orbit, const std::vector<Vec3>& points_m,
+                                        int width_px, int height_px, double margin = 0.1);
+
 }  // namespace gsph::render
