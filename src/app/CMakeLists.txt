@@ -2,6 +2,7 @@ add_executable(gsph
   main.cpp
   commands.cpp
   validate_command.cpp
+  info_command.cpp
   render_command.cpp
 )
 target_link_libraries(gsph PRIVATE gsph_render gsph_cases gsph_io CLI11::CLI11)

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "app/render_command.h"
+#include "app/info_command.h"
 #include "app/validate_command.h"
 
 namespace gsph::app {
@@ -10,6 +11,7 @@ namespace gsph::app {
 namespace {
 struct CommandState {
   ValidateOptions validate;
+  InfoOptions info;
   RenderCommandOptions render;
 };
 CommandState& state() {
@@ -25,12 +27,15 @@ void register_commands(CLI::App& cli) {
   validate->add_option("names", s.validate.names, "case names (default: all)");
   validate->add_flag("--json", s.validate.json, "one JSON object per case");
   validate->add_option("--report", s.validate.report_dir, "directory for CSV report files");
+  CLI::App* info = cli.add_subcommand("info", "summary of a 3DGS .ply or a run archive (run.h5)");
+  info->add_option("file", s.info.file, ".ply or run.h5")->required();
 }
 
 int run_selected(CLI::App& cli) {
   CommandState& s = state();
   if (cli.got_subcommand("render")) return run_render(s.render);
   if (cli.got_subcommand("validate")) return run_validate(s.validate);
+  if (cli.got_subcommand("info")) return run_info(s.info);
   return 2;
 }
 
