@@ -3,5 +3,6 @@ add_library(gsph_gaussian
   covariance.cpp
   velocity_gradient.cpp
   covariance_update.cpp
+  sh_rotation.cpp
 )
 target_link_libraries(gsph_gaussian PUBLIC gsph_core gsph_sph)

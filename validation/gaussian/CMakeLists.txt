@@ -1,4 +1,5 @@
 gsph_add_test(gaussian_test
   SOURCES spherical_harmonics_test.cpp
     covariance_test.cpp velocity_gradient_test.cpp covariance_update_test.cpp covariance_cases_test.cpp
+    sh_rotation_test.cpp
   LIBS gsph_gaussian gsph_cases gsph_io)
