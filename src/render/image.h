@@ -11,6 +11,9 @@ struct Image {
   int height_px = 0;
   std::vector<float> rgb;    // [height][width][3], display values (3DGS colours), not clamped
   std::vector<float> alpha;  // [height][width], 1 - final transmittance: coverage by Gaussians
+  // The background composited into rgb (rgb = sum c alpha T + (1 - alpha) background), so that
+  // the straight colour of the Gaussians alone can be recovered for an RGBA file.
+  Eigen::Vector3f background = Eigen::Vector3f::Zero();
 
   Eigen::Vector3f pixel(int x, int y) const {
     const std::size_t k = 3 * (std::size_t(y) * width_px + x);

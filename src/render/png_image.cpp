@@ -24,8 +24,16 @@ void write_png(const std::string& path, const Image& image, bool with_alpha) {
   const std::size_t pixel_count = std::size_t(image.width_px) * image.height_px;
   std::vector<unsigned char> pixels(pixel_count * channels);
   for (std::size_t p = 0; p < pixel_count; ++p) {
-    for (int c = 0; c < 3; ++c) pixels[p * channels + c] = to_8bit(image.rgb[3 * p + c]);
-    if (with_alpha) pixels[p * channels + 3] = to_8bit(image.alpha[p]);
+    if (!with_alpha) {
+      for (int c = 0; c < 3; ++c) pixels[p * channels + c] = to_8bit(image.rgb[3 * p + c]);
+      continue;
+    }
+    const float alpha = image.alpha[p];
+    for (int c = 0; c < 3; ++c) {
+      const float own = image.rgb[3 * p + c] - (1.0f - alpha) * image.background[c];
+      pixels[p * channels + c] = alpha > 0.0f ? to_8bit(own / alpha) : 0;
+    }
+    pixels[p * channels + 3] = to_8bit(alpha);
   }
   png_image png{};
   png.version = PNG_IMAGE_VERSION;

@@ -8,8 +8,10 @@
 
 namespace gsph::render {
 
-// Writes RGB, or RGBA with `with_alpha` (straight, not premultiplied, alpha = image.alpha).
-// Atomic (temporary file + rename); InputError naming the path if it cannot be written.
+// Writes RGB (image.rgb, background included), or RGBA with `with_alpha`: alpha = image.alpha and
+// the straight (not premultiplied) colour of the Gaussians alone, (rgb - (1 - alpha) background)
+// / alpha (0 where alpha = 0), as PNG defines RGBA. Atomic (temporary file + rename); InputError
+// naming the path if it cannot be written.
 void write_png(const std::string& path, const Image& image, bool with_alpha);
 
 // Reads any PNG as 8-bit RGBA; rgb and alpha are level/255. InputError naming the path on failure.

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numeric>
 
@@ -38,8 +40,14 @@ struct TileLists {
   std::vector<Index> entries;      // Gaussian indices, per tile sorted by (depth, index)
 };
 
+// Sort key: view depth (> 0.2, so its IEEE bit pattern orders like the value) in the high word,
+// Gaussian index in the low word. Ties in depth keep index order, as the reference's stable radix
+// sort over keys emitted in index order.
+std::uint64_t depth_index_key(float depth_m, Index i) {
+  return (std::uint64_t(std::bit_cast<std::uint32_t>(depth_m)) << 32) | i;
+}
+
 // Bins every visible Gaussian into the tiles of its rectangle, then sorts each tile front to back.
-// Ties in depth keep index order, as the reference's stable radix sort over index-ordered keys.
 TileLists bin_and_sort(const std::vector<ProjectedGaussian>& projected, const TileGrid& grid) {
   const std::size_t n_tiles = std::size_t(grid.tiles_x) * grid.tiles_y;
   TileLists lists;
@@ -50,23 +58,21 @@ TileLists bin_and_sort(const std::vector<ProjectedGaussian>& projected, const Ti
       for (int tx = g.tiles.x_begin; tx < g.tiles.x_end; ++tx) ++lists.begin[ty * grid.tiles_x + tx + 1];
   }
   std::partial_sum(lists.begin.begin(), lists.begin.end(), lists.begin.begin());
-  lists.entries.resize(lists.begin.back());
+  std::vector<std::uint64_t> keys(lists.begin.back());
   std::vector<std::size_t> cursor(lists.begin.begin(), lists.begin.end() - 1);
   for (std::size_t i = 0; i < projected.size(); ++i) {
     const ProjectedGaussian& g = projected[i];
     if (!g.visible) continue;
+    const std::uint64_t key = depth_index_key(g.depth_m, Index(i));
     for (int ty = g.tiles.y_begin; ty < g.tiles.y_end; ++ty)
-      for (int tx = g.tiles.x_begin; tx < g.tiles.x_end; ++tx)
-        lists.entries[cursor[ty * grid.tiles_x + tx]++] = Index(i);
+      for (int tx = g.tiles.x_begin; tx < g.tiles.x_end; ++tx) keys[cursor[ty * grid.tiles_x + tx]++] = key;
   }
+  lists.entries.resize(keys.size());
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::ptrdiff_t tile = 0; tile < std::ptrdiff_t(n_tiles); ++tile) {
-    auto first = lists.entries.begin() + lists.begin[tile];
-    auto last = lists.entries.begin() + lists.begin[tile + 1];
-    std::sort(first, last, [&](Index a, Index b) {
-      return projected[a].depth_m < projected[b].depth_m ||
-             (projected[a].depth_m == projected[b].depth_m && a < b);
-    });
+    std::sort(keys.begin() + lists.begin[tile], keys.begin() + lists.begin[tile + 1]);
+    for (std::size_t k = lists.begin[tile]; k < lists.begin[tile + 1]; ++k)
+      lists.entries[k] = Index(keys[k] & 0xffffffffu);
   }
   return lists;
 }
@@ -92,12 +98,20 @@ void composite_tile(int tile_x, int tile_y, const std::vector<ProjectedGaussian>
     const int bx0 = std::max(x0, box.x_min), bx1 = std::min(x1 - 1, box.x_max);
     const int by0 = std::max(y0, box.y_min), by1 = std::min(y1 - 1, box.y_max);
     const Eigen::Vector3f& c = colors[i];
+    // Below this exponent o exp(power) < exp(-1e-3)/255 < 1/255 even after float rounding of exp
+    // (~1e-7 relative): skipping those pixels before the exp is exact.
+    const float skip_below = std::log(kMinAlpha / g.opacity) - 1e-3f;
     for (int y = by0; y <= by1; ++y) {
+      const float dy = g.y_px - float(y);
       for (int x = bx0; x <= bx1; ++x) {
         const int p = (y - y0) * tile_w + (x - x0);
         if (done[p]) continue;
-        const float alpha = splat_alpha(g, float(x), float(y));
-        if (alpha == 0.0f) continue;
+        // splat_alpha's rule, written out so that the cheap exponent test comes first.
+        const float dx = g.x_px - float(x);
+        const float power = -0.5f * (g.conic_xx * dx * dx + g.conic_yy * dy * dy) - g.conic_xy * dx * dy;
+        if (power > 0.0f || power < skip_below) continue;
+        const float alpha = std::min(kMaxAlpha, g.opacity * std::exp(power));
+        if (alpha < kMinAlpha) continue;
         const float test_t = transmittance[p] * (1.0f - alpha);
         if (test_t < kMinTransmittance) {
           done[p] = true;
@@ -165,6 +179,7 @@ Image rasterize(const ParticleSet& particles, const Camera& camera, const Raster
   Image image;
   image.width_px = camera.width_px;
   image.height_px = camera.height_px;
+  image.background = settings.background;
   image.rgb.resize(3 * std::size_t(image.width_px) * image.height_px);
   image.alpha.resize(std::size_t(image.width_px) * image.height_px);
   const std::ptrdiff_t n_tiles = std::ptrdiff_t(grid.tiles_x) * grid.tiles_y;
