@@ -19,6 +19,9 @@ struct CameraSettings {
   // directory of the case file. Used when kind = nerf_synthetic.
   std::string transforms_file;
   int transforms_frame = 0;  // index into its "frames"
+  // Orbit only: take centre_m and radius_m from the first frame's particles (fit_orbit_to_points),
+  // so a scene is in view without measuring it first.
+  bool fit_orbit_to_scene = false;
 };
 
 template <class V>
@@ -28,6 +31,7 @@ void visit_fields(V& v, CameraSettings& s) {
   v.section("orbit", s.orbit);
   v.text("transforms_file", s.transforms_file, "NeRF-Synthetic transforms_*.json");
   v.integer("transforms_frame", s.transforms_frame, Range::non_negative(), "frame index");
+  v.boolean("fit_orbit_to_scene", s.fit_orbit_to_scene, "orbit centre and radius from the first frame");
 }
 
 struct RenderSettings {

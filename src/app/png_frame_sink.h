@@ -1,0 +1,49 @@
+// The renderer as a frame sink of `gsph run`: every render.frame_interval_steps steps (checked at
+// the run's output frames) it rasterises the fluid's Gaussians into DIR/frames/NNNN.png, and at the
+// end assembles DIR/frames.mp4 with ffmpeg at the simulation's frame rate when ffmpeg is installed.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/render_settings.h"
+#include "sim/frame_sink.h"
+
+namespace gsph::app {
+
+class PngFrameSink : public sim::FrameSink {
+ public:
+  // `case_directory` resolves a relative NeRF-Synthetic transforms_file. `ffmpeg` is the program
+  // looked up on PATH for the video (tests pass a name that does not exist to get the note).
+  PngFrameSink(render::RenderSettings settings, std::string case_directory,
+               std::string ffmpeg = "ffmpeg");
+
+  void begin(const sim::RunInfo& info) override;
+  // Renders when frame.step >= the step of the last PNG + frame_interval_steps (and at frame 0).
+  void write_frame(const sim::FrameInfo& frame, const ParticleSet& fluid,
+                   const sph::BoundaryParticles* boundary) override;
+  void finish(const sim::RunRecord& record) override;
+
+  // What finish() did about the video: the path of frames.mp4, or a note why there is none.
+  const std::string& video_note() const { return video_note_; }
+  const std::vector<std::string>& written_frames() const { return frame_paths_; }
+
+ private:
+  render::RenderSettings settings_;
+  std::string case_directory_;
+  std::string ffmpeg_;
+  std::string frames_dir_;
+  std::string run_dir_;
+  std::optional<long> last_step_;
+  std::vector<std::string> frame_paths_;
+  std::vector<double> frame_times_s_;
+  std::string video_note_;
+};
+
+// Runs `ffmpeg` to encode DIR/frames/%04d.png at `frames_per_s` into `video_path` (H.264,
+// yuv420p, even size), via a temporary name and rename. Returns "" on success, else a note (ffmpeg
+// not found, or its exit status).
+std::string encode_video(const std::string& ffmpeg, const std::string& frames_dir, double frames_per_s,
+                         const std::string& video_path);
+
+}  // namespace gsph::app
