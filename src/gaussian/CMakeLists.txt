@@ -4,5 +4,12 @@ add_library(gsph_gaussian
   velocity_gradient.cpp
   covariance_update.cpp
   sh_rotation.cpp
+  prepare.cpp
+  point_kd_tree.cpp
+  smoothed_opacity.cpp
+  exterior_flood_fill.cpp
+  solid_interior.cpp
+  surface_subsampling.cpp
+  filling.cpp
 )
-target_link_libraries(gsph_gaussian PUBLIC gsph_core gsph_sph)
+target_link_libraries(gsph_gaussian PUBLIC gsph_core gsph_sph PRIVATE nanoflann::nanoflann)

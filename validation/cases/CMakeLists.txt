@@ -3,6 +3,8 @@ add_library(gsph_cases
   case_result.cpp
   registry.cpp
   kernel_moments.cpp
+  filling_shapes.cpp
+  filling_solid.cpp
   covariance_lattice.cpp
   covariance_shear.cpp
   covariance_rotation.cpp
@@ -10,3 +12,5 @@ add_library(gsph_cases
 )
 target_include_directories(gsph_cases PUBLIC ${GSPH_SOURCE_DIR})
 target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian)
+# The shipped scenes, for the cases that run on the real donut scene.
+target_compile_definitions(gsph_cases PRIVATE GSPH_SCENES_DIR="${GSPH_SOURCE_DIR}/cases/scenes")

@@ -3,3 +3,9 @@ gsph_add_test(gaussian_test
     covariance_test.cpp velocity_gradient_test.cpp covariance_update_test.cpp covariance_cases_test.cpp
     sh_rotation_test.cpp
   LIBS gsph_gaussian gsph_cases gsph_io)
+gsph_add_test(filling_test
+  SOURCES filling_test.cpp
+  LIBS gsph_gaussian gsph_cases)
+gsph_add_test(filling_cases_test LABEL validation
+  SOURCES filling_cases_test.cpp
+  LIBS gsph_cases gsph_io)

@@ -1,0 +1,140 @@
+#include "gaussian/filling.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/errors.h"
+#include "gaussian/centered_lattice.h"
+#include "gaussian/point_kd_tree.h"
+#include "gaussian/prepare.h"
+#include "gaussian/smoothed_opacity.h"
+#include "gaussian/solid_interior.h"
+
+namespace gsph::gaussian {
+
+const char* fill_mode_name(FillMode mode) {
+  switch (mode) {
+    case FillMode::none: return "none";
+    case FillMode::paper: return "paper";
+    case FillMode::solid: return "solid";
+  }
+  return "?";
+}
+
+namespace {
+
+// The paper's rule: every node of the 4r grid inside the bounding box whose smoothed opacity
+// exceeds the threshold is a seed.
+std::vector<Vec3> paper_seeds(const PointKdTree& surface, std::span<const double> opacity,
+                              const Vec3& lo, const Vec3& hi, double grid_spacing_m,
+                              double threshold, const SmoothedOpacityParameters& field,
+                              FillReport& report) {
+  const CenteredLattice grid = lattice_over_box(lo, hi, grid_spacing_m, 0);
+  std::vector<Vec3> nodes(grid.point_count());
+  for (std::size_t n = 0; n < nodes.size(); ++n) nodes[n] = grid.point(n);
+  const std::vector<double> d = smoothed_opacity(surface, opacity, nodes, field);
+  std::vector<Vec3> seeds;
+  for (std::size_t n = 0; n < nodes.size(); ++n)
+    if (d[n] > threshold) seeds.push_back(nodes[n]);
+  report.grid_nodes = nodes.size();
+  report.band_nodes = seeds.size();
+  return seeds;
+}
+
+}  // namespace
+
+ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settings,
+                       double particle_radius_m, FillReport* report) {
+  if (surface.size() == 0)
+    throw InputError("", "filling", "a scene with at least one surface Gaussian", "none");
+  GSPH_CHECK(particle_radius_m > 0, "particle radius > 0 (FluidSettings range)");
+  const double r = particle_radius_m;
+  const double lattice_spacing = 2.0 * r;  // design.md: particle spacing 2r
+  const double grid_spacing = settings.grid_spacing_factor * r;
+  FillReport rep;
+  rep.mode = settings.mode;
+  rep.surface_input = surface.size();
+  rep.grid_spacing_m = grid_spacing;
+
+  Vec3 lo, hi;
+  bounding_box(surface, lo, hi);
+  std::vector<Index> kept;
+  switch (settings.subsampling) {
+    case SurfaceSubsampling::none:
+      kept.resize(surface.size());
+      for (std::size_t n = 0; n < kept.size(); ++n) kept[n] = Index(n);
+      break;
+    case SurfaceSubsampling::voxel:
+      kept = keep_most_opaque_per_cell(surface,
+                                       lattice_over_box(lo, hi, lattice_spacing, 0));
+      break;
+    case SurfaceSubsampling::random_fraction:
+      kept = keep_random_fraction(surface.size(), settings.keep_fraction,
+                                  std::uint64_t(settings.seed));
+      break;
+  }
+  ParticleSet out;
+  out.sh_degree = surface.sh_degree;
+  for (Index n : kept) out.append_from(surface, n);
+  for (std::size_t n = 0; n < out.size(); ++n) out.seeded[n] = 0;
+  rep.surface_kept = out.size();
+
+  std::vector<Vec3> seeds;
+  if (settings.mode != FillMode::none) {
+    const PointKdTree tree(surface.position_m);
+    SmoothedOpacityParameters field;
+    field.k_neighbors = settings.k_neighbors;
+    field.neighbor_radius_m = settings.neighbor_radius_scale * grid_spacing;
+    field.sigma_m = settings.sigma_scale * r;
+    if (settings.mode == FillMode::paper) {
+      seeds = paper_seeds(tree, surface.opacity, lo, hi, grid_spacing, settings.opacity_threshold,
+                          field, rep);
+    } else {
+      SolidInteriorParameters p;
+      p.field = field;
+      p.grid_spacing_m = grid_spacing;
+      p.opacity_threshold = settings.opacity_threshold;
+      p.lattice_spacing_m = lattice_spacing;
+      p.margin_m = settings.margin_factor * r;
+      if (std::abs(grid_spacing / lattice_spacing - std::round(grid_spacing / lattice_spacing)) >
+              1e-9 ||
+          grid_spacing < lattice_spacing)
+        throw InputError("", "filling.grid_spacing_factor",
+                         "an even number (the grid spacing a multiple of the 2r lattice) in mode "
+                         "solid",
+                         std::to_string(settings.grid_spacing_factor));
+      SolidInteriorSeeds solid = solid_interior_seeds(tree, surface.opacity, surface.covariance_m2, lo, hi, p);
+      seeds = std::move(solid.positions);
+      rep.grid_nodes = solid.grid_nodes;
+      rep.band_nodes = solid.band_nodes;
+      rep.exterior_nodes = solid.exterior_nodes;
+      rep.enclosed_nodes = solid.enclosed_nodes;
+    }
+    // Seeds copy SH colour and opacity from their nearest surface Gaussian (the paper).
+    Index next_id = 0;
+    for (Index id : surface.id) next_id = std::max(next_id, Index(id + 1));
+    const double r_iso = settings.isotropic_radius_factor * r;
+    const std::size_t block = 3 * std::size_t(surface.sh_coefficients_per_channel());
+    const std::size_t first = out.size();
+    out.resize(first + seeds.size());
+    std::vector<Index> source(seeds.size());
+    const long n_seeds = long(seeds.size());
+#pragma omp parallel for schedule(static)
+    for (long s = 0; s < n_seeds; ++s) source[s] = tree.nearest_one(seeds[s]).index;
+    for (std::size_t s = 0; s < seeds.size(); ++s) {
+      const std::size_t i = first + s;
+      out.position_m[i] = seeds[s];
+      out.covariance_m2[i] = r_iso * r_iso * Mat3::Identity();  // Sigma0 = r_iso^2 I (the paper)
+      out.opacity[i] = surface.opacity[source[s]];
+      std::copy_n(surface.sh_coefficients.begin() + source[s] * block, block,
+                  out.sh_coefficients.begin() + i * block);
+      out.id[i] = next_id + Index(s);
+      out.seeded[i] = 1;
+    }
+  }
+  rep.seeded = seeds.size();
+  if (report != nullptr) *report = rep;
+  return out;
+}
+
+}  // namespace gsph::gaussian

@@ -1,0 +1,48 @@
+// Preparation of a trained 3DGS scene before filling: drop nearly transparent Gaussians, turn the
+// scene (3DGS scenes differ in their up axis) and normalise it (centre + uniform scale), with the
+// covariances transformed consistently, Sigma' = s^2 R Sigma R^T.
+#pragma once
+#include "core/particle_set.h"
+#include "core/settings_fields.h"
+
+namespace gsph::gaussian {
+
+struct PrepareSettings {
+  double min_opacity = 0.02;     // drop Gaussians with opacity below this (the paper's code: 0.02)
+  Vec3 rotation_axis = Vec3(1, 0, 0);  // axis of the scene rotation (need not be unit length)
+  double rotation_angle_deg = 0;       // degrees, right-handed about rotation_axis; 0 = no turn
+  bool normalize = true;               // centre the bounding box at `center_m` and scale it
+  double longest_side_m = 1.0;         // longest bounding-box side after scaling (paper's code: 1)
+  Vec3 center_m = Vec3::Zero();        // where the bounding-box centre goes
+};
+
+template <class V>
+void visit_fields(V& v, PrepareSettings& s) {
+  v.number("min_opacity", s.min_opacity, Range::closed(0, 1), "opacity in [0, 1]");
+  v.vec3("rotation_axis", s.rotation_axis, Range::any(), "direction (normalised here)");
+  v.number("rotation_angle_deg", s.rotation_angle_deg, Range::closed(-360, 360), "degrees");
+  v.boolean("normalize", s.normalize, "centre and scale the scene");
+  v.number("longest_side_m", s.longest_side_m, Range::positive(), "m");
+  v.vec3("center_m", s.center_m, Range::any(), "m");
+}
+
+// The transform applied, x' = scale * R x + translation, and what was dropped.
+struct PrepareReport {
+  std::size_t input_count = 0;
+  std::size_t dropped_low_opacity = 0;
+  Mat3 rotation = Mat3::Identity();
+  double scale = 1;
+  Vec3 translation_m = Vec3::Zero();
+};
+
+// The culled, turned and normalised scene (fields other than position and covariance copied;
+// the rotation does not turn SH lobes of degree >= 1: they keep their trained world frame).
+// InputError if the rotation axis is zero while an angle is set, or if nothing is left after the
+// opacity cut, or the scene is a single point and cannot be normalised.
+ParticleSet prepare_scene(const ParticleSet& scene, const PrepareSettings& settings,
+                          PrepareReport* report = nullptr);
+
+// Axis-aligned bounding box of the centres. Requires a non-empty set.
+void bounding_box(const ParticleSet& particles, Vec3& min_m, Vec3& max_m);
+
+}  // namespace gsph::gaussian
