@@ -265,6 +265,7 @@ PlyReadResult parse_ply(std::string_view bytes, const std::string& file) {
     AsciiTokens tokens(data, file);
     for (std::size_t e = 0; e < header.elements.size(); ++e) {
       const PlyElement& el = header.elements[e];
+      if (el.properties.empty()) continue;  // no values to read, whatever its count
       for (std::uint64_t i = 0; i < el.count; ++i) {
         for (std::size_t k = 0; k < el.properties.size(); ++k) {
           const std::string where = el.name + " " + std::to_string(i) + ", property " +

@@ -79,6 +79,11 @@ TEST(PlyMalformed, HugeCountIsRefusedBeforeAllocating) {
       format_ply(testing::random_cloud(2, 0, false, 1), PlyFormat::ascii), "vertex 2",
       "vertex 1000000000000");
   EXPECT_MENTIONS(error_reading("huge_ascii.ply", ascii), "1000000000000 ascii records");
+  // An element without properties has no data, whatever its count: nothing to loop over.
+  const std::string small = format_ply(testing::random_cloud(2, 0, false, 1), PlyFormat::ascii);
+  EXPECT_EQ(error_reading("empty_element.ply", replaced(small, "element vertex",
+                                                        "element nothing 1000000000000\nelement vertex")),
+            "");
   EXPECT_MENTIONS(error_reading("overflow.ply", replaced(valid_binary(), "vertex 4",
                                                          "vertex 99999999999999999999999")),
                   "a non-negative integer count");
