@@ -1,0 +1,1 @@
+gsph_add_bench(covariance_update_bench SOURCES covariance_update_bench.cpp LIBS gsph_gaussian)
