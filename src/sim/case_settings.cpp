@@ -1,0 +1,96 @@
+#include "sim/case_settings.h"
+
+#include <sstream>
+
+#include "core/errors.h"
+#include "io/case_reader.h"
+
+namespace gsph::sim {
+
+namespace {
+
+std::string format_vec3(const Vec3& x) {
+  std::ostringstream out;
+  out << "[" << x.x() << ", " << x.y() << ", " << x.z() << "]";
+  return out.str();
+}
+
+void require_ordered_box(const std::string& file, const std::string& key, const Vec3& lo,
+                         const Vec3& hi) {
+  if ((lo.array() < hi.array()).all()) return;
+  throw InputError(file, key, "min_m < max_m in every coordinate",
+                   format_vec3(lo) + " .. " + format_vec3(hi));
+}
+
+}  // namespace
+
+CaseSettings read_case(const nlohmann::json& root, const std::string& file) {
+  if (!root.is_object()) throw InputError(file, "", "a JSON object at the top level", root.dump());
+  CaseSettings s;
+  io::read_settings(root, file, "", s);
+  const double r = s.fluid.particle_radius_m;
+  for (std::size_t k = 0; k < s.fluid_blocks.size(); ++k) {
+    const FluidBlockSettings& b = s.fluid_blocks[k];
+    const std::string key = "fluid_blocks[" + std::to_string(k) + "]";
+    require_ordered_box(file, key, b.min_m, b.max_m);
+    if (((b.max_m - b.min_m).array() < 2 * r).any())
+      throw InputError(file, key, "a box at least one spacing 2r = " + std::to_string(2 * r) +
+                                      " m wide on every axis",
+                       format_vec3(b.min_m) + " .. " + format_vec3(b.max_m));
+  }
+  if (s.boundary.model != BoundaryModel::none) {
+    require_ordered_box(file, "boundary.box_min_m/box_max_m", s.boundary.box_min_m,
+                        s.boundary.box_max_m);
+    for (std::size_t k = 0; k < s.fluid_blocks.size(); ++k) {
+      const FluidBlockSettings& b = s.fluid_blocks[k];
+      const bool inside = (b.min_m.array() >= s.boundary.box_min_m.array()).all() &&
+                          (b.max_m.array() <= s.boundary.box_max_m.array()).all();
+      if (!inside)
+        throw InputError(file, "fluid_blocks[" + std::to_string(k) + "]",
+                         "a block inside the container " + format_vec3(s.boundary.box_min_m) +
+                             " .. " + format_vec3(s.boundary.box_max_m),
+                         format_vec3(b.min_m) + " .. " + format_vec3(b.max_m));
+    }
+  }
+  for (std::size_t k = 0; k < s.boundary.static_boxes.size(); ++k) {
+    const std::string key = "boundary.static_boxes[" + std::to_string(k) + "]";
+    require_ordered_box(file, key, s.boundary.static_boxes[k].min_m, s.boundary.static_boxes[k].max_m);
+    if (s.boundary.model != BoundaryModel::akinci2012)
+      throw InputError(file, key, "static boxes only with boundary.model \"akinci2012\"",
+                       "a static box with another model");
+  }
+  const sph::TimeStepSettings& t = s.time.step;
+  if (t.min_dt_s > t.max_dt_s)
+    throw InputError(file, "time.min_dt_s", "a value <= time.max_dt_s = " + std::to_string(t.max_dt_s),
+                     std::to_string(t.min_dt_s));
+  if (s.solver.density.min_iterations > s.solver.density.max_iterations)
+    throw InputError(file, "solver.density.min_iterations", "a value <= max_iterations",
+                     std::to_string(s.solver.density.min_iterations));
+  if (s.solver.divergence.min_iterations > s.solver.divergence.max_iterations)
+    throw InputError(file, "solver.divergence.min_iterations", "a value <= max_iterations",
+                     std::to_string(s.solver.divergence.min_iterations));
+  return s;
+}
+
+CaseSettings load_case(const std::string& path, const std::vector<std::string>& overrides,
+                       nlohmann::json* effective) {
+  nlohmann::json root = io::parse_json_file(path);
+  if (!root.is_object()) throw InputError(path, "", "a JSON object at the top level", root.dump());
+  for (const std::string& assignment : overrides) io::apply_override(root, assignment);
+  CaseSettings s = read_case(root, path);
+  if (effective != nullptr) *effective = io::write_settings(s);
+  return s;
+}
+
+double support_radius_m(const FluidSettings& fluid) {
+  return fluid.support_radius_factor * fluid.particle_radius_m;
+}
+
+double particle_mass_kg(const FluidSettings& fluid) {
+  // rho0 (2r)^3: a lattice of spacing 2r then starts at rho = rho0 (to the lattice sum, -2.8e-5 for
+  // the cubic spline at h = 4r). SPlisHSPlasH uses 0.8 (2r)^3, which starts a column at 0.8 rho0.
+  const double spacing = 2 * fluid.particle_radius_m;
+  return fluid.rest_density_kg_m3 * spacing * spacing * spacing;
+}
+
+}  // namespace gsph::sim

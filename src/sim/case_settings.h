@@ -1,0 +1,182 @@
+// The case file: every setting of one simulation, as plain structs whose visit_fields functions
+// list the JSON keys once (reader, writer of the effective case.json and --set overrides).
+// A new section is one member of CaseSettings plus one v.section(...) line in its visit_fields.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/settings_fields.h"
+#include "core/types.h"
+#include "gaussian/covariance_update.h"
+#include "sim/divergence_guard.h"
+#include "sph/boundary_aabb.h"
+#include "sph/boundary_akinci2012.h"
+#include "sph/density_solve.h"
+#include "sph/divergence_solve.h"
+#include "sph/kernels.h"
+#include "sph/time_step.h"
+
+namespace gsph::sim {
+
+struct FluidSettings {
+  double particle_radius_m = 0.005;        // the paper's r
+  double rest_density_kg_m3 = 1000;        // water (design.md)
+  double kinematic_viscosity_m2_s = 1e-6;  // water at 20 C
+  sph::KernelType kernel = sph::KernelType::cubic_spline;  // SPlisHSPlasH's default kernel
+  double support_radius_factor = 4;        // h = 4 r (design.md, SPlisHSPlasH convention)
+  double xsph_factor = 0;                  // XSPH epsilon; 0 = off
+};
+
+template <class V>
+void visit_fields(V& v, FluidSettings& s) {
+  v.number("particle_radius_m", s.particle_radius_m, Range::positive(), "m; lattice spacing 2r");
+  v.number("rest_density_kg_m3", s.rest_density_kg_m3, Range::positive(), "kg/m^3");
+  v.number("kinematic_viscosity_m2_s", s.kinematic_viscosity_m2_s, Range::non_negative(), "m^2/s");
+  v.choice("kernel", s.kernel,
+           {{"cubic_spline", sph::KernelType::cubic_spline},
+            {"wendland_c2", sph::KernelType::wendland_c2}},
+           "SPH kernel");
+  v.number("support_radius_factor", s.support_radius_factor, Range::closed(2, 8), "h / r");
+  v.number("xsph_factor", s.xsph_factor, Range::closed(0, 1), "XSPH epsilon");
+}
+
+// A box of fluid filled with a cubic lattice of spacing 2r, the first particle r inside the min
+// corner (so a box of n spacings holds n particles per axis), moving with `velocity_m_s`.
+struct FluidBlockSettings {
+  Vec3 min_m = Vec3::Zero();
+  Vec3 max_m = Vec3::Constant(0.1);
+  Vec3 velocity_m_s = Vec3::Zero();
+  double position_jitter_m = 0;  // uniform per-coordinate jitter in [-j, j]; 0 = exact lattice
+  Vec3 velocity_jitter_m_s = Vec3::Zero();  // uniform per-component jitter in [-j_d, j_d]
+  int seed = 1;                   // of the jitter (std::mt19937)
+};
+
+template <class V>
+void visit_fields(V& v, FluidBlockSettings& s) {
+  v.vec3("min_m", s.min_m, Range::any(), "m");
+  v.vec3("max_m", s.max_m, Range::any(), "m");
+  v.vec3("velocity_m_s", s.velocity_m_s, Range::any(), "m/s");
+  v.number("position_jitter_m", s.position_jitter_m, Range::non_negative(), "m");
+  v.vec3("velocity_jitter_m_s", s.velocity_jitter_m_s, Range::non_negative(), "m/s");
+  v.integer("seed", s.seed, Range::closed(0, 2147483647), "random seed of the jitter");
+}
+
+enum class BoundaryModel { none, aabb, akinci2012 };
+
+struct StaticBoxSettings {
+  Vec3 min_m = Vec3::Zero();
+  Vec3 max_m = Vec3::Zero();
+};
+
+template <class V>
+void visit_fields(V& v, StaticBoxSettings& s) {
+  v.vec3("min_m", s.min_m, Range::any(), "m");
+  v.vec3("max_m", s.max_m, Range::any(), "m");
+}
+
+struct BoundarySettings {
+  BoundaryModel model = BoundaryModel::aabb;  // the paper's collision model
+  Vec3 box_min_m = Vec3::Zero();              // inner faces of the container
+  Vec3 box_max_m = Vec3::Constant(1.0);
+  sph::AabbBoundarySettings aabb;
+  sph::AkinciBoundarySettings akinci2012;
+  std::vector<StaticBoxSettings> static_boxes;  // solid obstacles (akinci2012 only)
+};
+
+template <class V>
+void visit_fields(V& v, BoundarySettings& s) {
+  v.choice("model", s.model,
+           {{"none", BoundaryModel::none},
+            {"aabb", BoundaryModel::aabb},
+            {"akinci2012", BoundaryModel::akinci2012}},
+           "none | aabb (paper: clamp + restitution) | akinci2012 (boundary particles)");
+  v.vec3("box_min_m", s.box_min_m, Range::any(), "m");
+  v.vec3("box_max_m", s.box_max_m, Range::any(), "m");
+  v.section("aabb", s.aabb);
+  v.section("akinci2012", s.akinci2012);
+  v.list("static_boxes", s.static_boxes);
+}
+
+struct TimeSettings {
+  sph::TimeStepSettings step;  // its keys sit directly in "time" (mode, dt_s, cfl_factor, ...)
+  double end_time_s = 1.0;
+};
+
+template <class V>
+void visit_fields(V& v, TimeSettings& s) {
+  visit_fields(v, s.step);
+  v.number("end_time_s", s.end_time_s, Range::positive(), "s");
+}
+
+struct SolverSettings {
+  sph::DivergenceSolveSettings divergence;
+  sph::DensitySolveSettings density;
+};
+
+template <class V>
+void visit_fields(V& v, SolverSettings& s) {
+  v.section("divergence", s.divergence);
+  v.section("density", s.density);
+}
+
+struct OutputSettings {
+  double frame_interval_s = 0.04;   // 25 frames per simulated second
+  int frame_interval_steps = 0;     // if > 0, a frame every this many steps instead
+  int residual_history_step = -1;   // record both solves' per-iteration errors at this step
+  int residual_history_interval_steps = 0;  // and every this many steps (0 = never)
+  int stats_flush_interval_steps = 100;     // rewrite stats.csv at least this often
+};
+
+template <class V>
+void visit_fields(V& v, OutputSettings& s) {
+  v.number("frame_interval_s", s.frame_interval_s, Range::positive(), "s of simulated time");
+  v.integer("frame_interval_steps", s.frame_interval_steps, Range::closed(0, 1e9), "steps");
+  v.integer("residual_history_step", s.residual_history_step, Range::closed(-1, 1e9), "step");
+  v.integer("residual_history_interval_steps", s.residual_history_interval_steps,
+            Range::closed(0, 1e9), "steps");
+  v.integer("stats_flush_interval_steps", s.stats_flush_interval_steps, Range::closed(1, 1e9),
+            "steps");
+}
+
+struct CaseSettings {
+  std::string description;  // what the case is and where it comes from (paper, derivation)
+  FluidSettings fluid;
+  Vec3 gravity_m_s2 = Vec3(0, 0, -9.81);  // z up; 3DGS scenes may need another axis
+  TimeSettings time;
+  SolverSettings solver;
+  BoundarySettings boundary;
+  std::vector<FluidBlockSettings> fluid_blocks;
+  OutputSettings output;
+  GuardSettings guard;
+  gaussian::CovarianceSettings covariance;  // issue 4: Sigma from the SPH velocity gradient
+};
+
+template <class V>
+void visit_fields(V& v, CaseSettings& s) {
+  v.text("description", s.description, "what the case is and its source");
+  v.section("fluid", s.fluid);
+  v.vec3("gravity_m_s2", s.gravity_m_s2, Range::any(), "m/s^2");
+  v.section("time", s.time);
+  v.section("solver", s.solver);
+  v.section("boundary", s.boundary);
+  v.list("fluid_blocks", s.fluid_blocks);
+  v.section("output", s.output);
+  v.section("guard", s.guard);
+  v.section("covariance", s.covariance);
+}
+
+// Reads a case from JSON (InputError naming `file` and the key on any problem) and checks the
+// relations a single field cannot (min < max, blocks inside the container, ...).
+CaseSettings read_case(const nlohmann::json& root, const std::string& file);
+
+// parse_json_file + every `--set key.path=value` + read_case. `effective` (if given) receives the
+// JSON of the settings actually used (defaults filled in), for the run directory's case.json.
+CaseSettings load_case(const std::string& path, const std::vector<std::string>& overrides,
+                       nlohmann::json* effective = nullptr);
+
+// The support radius h = support_radius_factor * r and the particle mass rho0 (2r)^3.
+double support_radius_m(const FluidSettings& fluid);
+double particle_mass_kg(const FluidSettings& fluid);
+
+}  // namespace gsph::sim

@@ -1,0 +1,68 @@
+#include "sim/divergence_guard.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/errors.h"
+
+namespace gsph::sim {
+
+namespace {
+
+std::string describe_vector(const Vec3& x) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "(" << x.x() << ", " << x.y() << ", " << x.z() << ")";
+  return out.str();
+}
+
+[[noreturn]] void stop(long step, const ParticleSet& particles, std::size_t i,
+                       const std::string& what, const Vec3& value) {
+  std::ostringstream out;
+  out << "step " << step << ", particle " << i << " (id " << particles.id[i] << "): " << what
+      << " " << describe_vector(value);
+  throw DivergenceError(out.str());
+}
+
+void check_stall(int& counter, const GuardSettings& settings, long step, const char* solve,
+                 const sph::SolveReport& report, const SolveLimits& limits) {
+  const bool stalled = report.iterations >= limits.max_iterations &&
+                       report.final_error_percent > settings.stall_factor * limits.tolerance_percent;
+  counter = stalled ? counter + 1 : 0;
+  if (counter < settings.max_stalled_steps) return;
+  std::ostringstream out;
+  out << "step " << step << ": the " << solve << " solve hit its " << limits.max_iterations
+      << " iterations with error " << report.final_error_percent << " % (> "
+      << settings.stall_factor << " x tolerance " << limits.tolerance_percent << " %) for "
+      << counter << " consecutive steps";
+  throw DivergenceError(out.str());
+}
+
+}  // namespace
+
+void check_divergence(GuardState& state, const GuardSettings& settings, long step,
+                      const ParticleSet& particles, const Vec3* box_min_m, const Vec3* box_max_m,
+                      const sph::SolveReport& density, const SolveLimits& density_limits,
+                      const sph::SolveReport& divergence, const SolveLimits& divergence_limits) {
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if (!particles.position_m[i].allFinite())
+      stop(step, particles, i, "non-finite position", particles.position_m[i]);
+    if (!particles.velocity_m_s[i].allFinite())
+      stop(step, particles, i, "non-finite velocity", particles.velocity_m_s[i]);
+  }
+  if (box_min_m != nullptr && box_max_m != nullptr) {
+    const double margin = settings.escape_distance_in_box_diagonals * (*box_max_m - *box_min_m).norm();
+    const Vec3 lo = box_min_m->array() - margin;
+    const Vec3 hi = box_max_m->array() + margin;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const Vec3& x = particles.position_m[i];
+      if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any())
+        stop(step, particles, i, "left the container far behind, at position", x);
+    }
+  }
+  check_stall(state.stalled_density_steps, settings, step, "density", density, density_limits);
+  check_stall(state.stalled_divergence_steps, settings, step, "divergence", divergence,
+              divergence_limits);
+}
+
+}  // namespace gsph::sim

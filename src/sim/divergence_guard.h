@@ -1,0 +1,45 @@
+// Stops a run that has left the physically meaningful regime: a NaN or infinity in a position or
+// velocity, a particle far outside the container, or a pressure solve stuck at its iteration limit
+// with an error far above tolerance for several steps. It throws gsph::DivergenceError naming the
+// step, the particle and the value (exit code 3); files written so far stay valid.
+#pragma once
+#include "core/particle_set.h"
+#include "core/settings_fields.h"
+#include "sph/solve_report.h"
+
+namespace gsph::sim {
+
+struct GuardSettings {
+  // A solve counts as stalled when it hits max_iterations with error > stall_factor * tolerance
+  // (the 100x); the run stops after this many consecutive stalled steps.
+  double stall_factor = 100;
+  int max_stalled_steps = 5;
+  // "Far outside": farther than this many container diagonals beyond the container (if any).
+  double escape_distance_in_box_diagonals = 1.0;
+};
+
+template <class V>
+void visit_fields(V& v, GuardSettings& s) {
+  v.number("stall_factor", s.stall_factor, Range::open_closed(1, 1e12), "x tolerance");
+  v.integer("max_stalled_steps", s.max_stalled_steps, Range::closed(1, 1e9), "steps");
+  v.number("escape_distance_in_box_diagonals", s.escape_distance_in_box_diagonals,
+           Range::positive(), "container diagonals");
+}
+
+struct GuardState {
+  int stalled_density_steps = 0;
+  int stalled_divergence_steps = 0;
+};
+
+struct SolveLimits {
+  int max_iterations = 0;
+  double tolerance_percent = 0;
+};
+
+// Throws DivergenceError if the state is broken. `box_min/max` may be null (no container).
+void check_divergence(GuardState& state, const GuardSettings& settings, long step,
+                      const ParticleSet& particles, const Vec3* box_min_m, const Vec3* box_max_m,
+                      const sph::SolveReport& density, const SolveLimits& density_limits,
+                      const sph::SolveReport& divergence, const SolveLimits& divergence_limits);
+
+}  // namespace gsph::sim

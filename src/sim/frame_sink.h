@@ -1,0 +1,51 @@
+// The interface through which a run hands its frames to writers (VTK series, HDF5 archive, PNG
+// renderer). The run loop calls begin() once, write_frame() for frame 0 (the initial state) and
+// every output interval, and finish() once at the end, also when the run stopped with an error.
+// A sink keeps its files valid after every write_frame (atomic writes or flushed appends).
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/particle_set.h"
+#include "sim/step_stats.h"
+#include "sph/boundary_akinci2012.h"
+
+namespace gsph::sim {
+
+struct FrameInfo {
+  int frame = 0;     // 0 = the initial state
+  long step = 0;     // steps done when the frame was taken
+  double time_s = 0;
+};
+
+struct RunInfo {
+  std::string run_dir;            // the run directory (exists; sinks put their files inside)
+  nlohmann::json effective_case;  // the case as run (defaults filled in), also in case.json
+};
+
+// The per-iteration residuals of both solves at one step (the paper's Fig. 4 data).
+struct ResidualHistory {
+  long step = 0;
+  std::vector<double> divergence_error_percent;  // after each iteration
+  std::vector<double> density_error_percent;
+};
+
+struct RunRecord {
+  std::vector<StepStats> steps;  // one per step done (without per-iteration histories)
+  std::vector<ResidualHistory> histories;
+  nlohmann::json summary;        // the content of summary.json
+};
+
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void begin(const RunInfo& /*info*/) {}
+  // `boundary` is null when the case has no boundary particles; the fluid's pressure and density
+  // are those of the last step (densities at its start positions).
+  virtual void write_frame(const FrameInfo& frame, const ParticleSet& fluid,
+                           const sph::BoundaryParticles* boundary) = 0;
+  virtual void finish(const RunRecord& /*record*/) {}
+};
+
+}  // namespace gsph::sim

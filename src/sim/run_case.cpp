@@ -1,0 +1,130 @@
+#include "sim/run_case.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "core/errors.h"
+#include "core/progress.h"
+#include "sim/run_directory.h"
+
+namespace gsph::sim {
+
+namespace {
+
+bool wants_history(const OutputSettings& out, long step) {
+  if (step == out.residual_history_step) return true;
+  return out.residual_history_interval_steps > 0 && step % out.residual_history_interval_steps == 0;
+}
+
+nlohmann::json make_summary(const Simulation& simulation, const RunRecord& record,
+                            const std::string& status, const std::string& message, int frames,
+                            double wall_s) {
+  nlohmann::json s;
+  s["description"] = simulation.settings().description;
+  s["status"] = status;
+  if (!message.empty()) s["message"] = message;
+  s["steps"] = simulation.step_count();
+  s["time_s"] = simulation.time_s();
+  s["frames"] = frames;
+  s["fluid_particles"] = simulation.fluid().size();
+  s["boundary_particles"] = simulation.boundary() ? simulation.boundary()->size() : 0;
+  s["wall_time_s"] = wall_s;
+  double density_iterations = 0, divergence_iterations = 0, max_density_error = 0;
+  double max_divergence_error = 0, max_cfl = 0;
+  for (const StepStats& st : record.steps) {
+    density_iterations += st.density.iterations;
+    divergence_iterations += st.divergence.iterations;
+    max_density_error = std::max(max_density_error, st.density.final_error_percent);
+    max_divergence_error = std::max(max_divergence_error, st.divergence.final_error_percent);
+    max_cfl = std::max(max_cfl, st.cfl_number);
+  }
+  const double n = std::max<double>(1.0, static_cast<double>(record.steps.size()));
+  s["mean_density_iterations"] = density_iterations / n;
+  s["mean_divergence_iterations"] = divergence_iterations / n;
+  s["max_final_density_error_percent"] = max_density_error;
+  s["max_final_divergence_error_percent"] = max_divergence_error;
+  s["max_cfl_number"] = max_cfl;
+  s["particle_steps_per_s"] =
+      wall_s > 0 ? static_cast<double>(simulation.fluid().size()) * simulation.step_count() / wall_s : 0;
+  return s;
+}
+
+}  // namespace
+
+RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective_case,
+                         const RunOptions& options) {
+  const CaseSettings& settings = simulation.settings();
+  const OutputSettings& out = settings.output;
+  const auto start = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  RunRecord record;
+  if (!options.run_dir.empty()) open_run_directory(options.run_dir, effective_case);
+  for (FrameSink* sink : options.sinks) sink->begin({options.run_dir, effective_case});
+  int frame = 0;
+  auto write_frame = [&] {
+    const FrameInfo info{frame, simulation.step_count(), simulation.time_s()};
+    for (FrameSink* sink : options.sinks)
+      sink->write_frame(info, simulation.fluid(), simulation.boundary());
+    ++frame;
+  };
+  auto finish = [&](const std::string& status, const std::string& message) {
+    record.summary = make_summary(simulation, record, status, message, frame, wall());
+    if (!options.run_dir.empty()) write_run_files(options.run_dir, record);
+    for (FrameSink* sink : options.sinks) sink->finish(record);
+  };
+  write_frame();
+  const double end = settings.time.end_time_s;
+  // Estimated step count for the progress bar; the CFL step may change it.
+  const long estimate = static_cast<long>(std::ceil(end / settings.time.step.dt_s));
+  Progress progress("step", estimate);
+  // A frame is due when the time passes the next multiple of the frame interval (half a step of
+  // slack against round-off in the accumulated time).
+  double next_frame_time = out.frame_interval_s;
+  try {
+    while (simulation.time_s() < end * (1 - 1e-12)) {
+      StepStats stats = simulation.step();
+      if (wants_history(out, stats.step))
+        record.histories.push_back(
+            {stats.step, stats.divergence.history_percent, stats.density.history_percent});
+      stats.divergence.history_percent.clear();
+      stats.density.history_percent.clear();
+      record.steps.push_back(stats);
+      bool frame_due;
+      if (out.frame_interval_steps > 0) {
+        frame_due = stats.step % out.frame_interval_steps == 0;
+      } else {
+        frame_due = simulation.time_s() >= next_frame_time - 0.5 * stats.dt_s;
+        while (next_frame_time <= simulation.time_s() + 0.5 * stats.dt_s)
+          next_frame_time += out.frame_interval_s;
+      }
+      if (frame_due) write_frame();
+      if (!options.run_dir.empty() && (frame_due || stats.step % out.stats_flush_interval_steps == 0)) {
+        record.summary = make_summary(simulation, record, "running", "", frame, wall());
+        write_run_files(options.run_dir, record);
+      }
+      if (options.show_progress) {
+        char detail[160];
+        std::snprintf(detail, sizeof detail, "t=%.4f s dt=%.2e it=%d/%d", simulation.time_s(),
+                      stats.dt_s, stats.divergence.iterations, stats.density.iterations);
+        const long done = std::lround(simulation.time_s() / end * estimate);
+        progress.update(std::min(done, estimate), detail);
+      }
+    }
+  } catch (const DivergenceError& e) {
+    finish("diverged", e.what());
+    throw;
+  }
+  finish("completed", "");
+  if (options.show_progress) {
+    char detail[96];
+    std::snprintf(detail, sizeof detail, "%ld steps, t=%.4f s", simulation.step_count(),
+                  simulation.time_s());
+    progress.finish(detail);
+  }
+  return record;
+}
+
+}  // namespace gsph::sim

@@ -1,0 +1,24 @@
+// The run directory of design.md: case.json (the effective case), stats.csv (one row per step),
+// residual_history.csv (per-iteration errors of the recorded steps) and summary.json. Every file is
+// rewritten atomically, so a run stopped at any moment leaves complete files of what was done.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim/frame_sink.h"
+
+namespace gsph::sim {
+
+// Creates the directory (and parents) and writes case.json; InputError if that is not possible.
+void open_run_directory(const std::string& run_dir, const nlohmann::json& effective_case);
+
+// stats.csv header: step,time_s,dt_s,divergence_iterations,divergence_error_percent,
+// density_iterations,density_error_percent,max_speed_m_s,cfl_number
+std::string stats_csv(const RunRecord& record);
+// residual_history.csv: step,solve,iteration,error_percent (iteration 1 = after the first).
+std::string residual_history_csv(const RunRecord& record);
+
+// Rewrites stats.csv, residual_history.csv and summary.json from the record.
+void write_run_files(const std::string& run_dir, const RunRecord& record);
+
+}  // namespace gsph::sim

@@ -1,0 +1,91 @@
+#include "sim/simulation.h"
+
+#include "sim/covariance_hook.h"
+#include "sim/initial_state.h"
+#include "sph/advect.h"
+#include "sph/boundary_aabb.h"
+#include "sph/density_and_factor.h"
+#include "sph/density_solve.h"
+#include "sph/forces.h"
+#include "sph/time_step.h"
+
+namespace gsph::sim {
+
+Simulation::Simulation(const CaseSettings& settings)
+    : Simulation(settings, make_fluid_blocks(settings)) {}
+
+Simulation::Simulation(const CaseSettings& settings, ParticleSet fluid)
+    : settings_(settings),
+      kernel_(settings.fluid.kernel, support_radius_m(settings.fluid)),
+      fluid_(std::move(fluid)) {
+  const double mass = particle_mass_kg(settings_.fluid);
+  for (std::size_t i = 0; i < fluid_.size(); ++i) {
+    fluid_.mass_kg[i] = mass;
+    fluid_.density_kg_m3[i] = settings_.fluid.rest_density_kg_m3;
+  }
+  previous_dt_s_ = settings_.time.step.dt_s;
+  set_up_boundary();
+  if (settings_.covariance.enabled) post_step_hooks.push_back(covariance_update_hook(settings_.covariance));
+}
+
+void Simulation::set_up_boundary() {
+  const BoundarySettings& b = settings_.boundary;
+  if (b.model != BoundaryModel::akinci2012) return;
+  const double r = settings_.fluid.particle_radius_m;
+  sph::sample_container_walls(boundary_, b.box_min_m, b.box_max_m, r, b.akinci2012);
+  for (const StaticBoxSettings& box : b.static_boxes)
+    sph::sample_solid_box(boundary_, box.min_m, box.max_m, r, b.akinci2012);
+  sph::finalize_boundary(boundary_, kernel_, settings_.fluid.rest_density_kg_m3);
+}
+
+const StepStats& Simulation::step() {
+  const FluidSettings& fluid = settings_.fluid;
+  const double rho0 = fluid.rest_density_kg_m3;
+  const double r = fluid.particle_radius_m;
+  StepStats stats;
+  stats.step = step_ + 1;
+
+  sph::update_neighbors(neighbors_, fluid_.position_m, boundary_.size() > 0 ? &boundary_.grid : nullptr,
+                        boundary_.position_m, kernel_.support_radius_m());
+  sph::compute_pair_kernels(pairs_, kernel_, fluid_.position_m, boundary_.position_m, neighbors_);
+  const sph::StepPairs pairs{neighbors_, pairs_, boundary_.mass_kg};
+  sph::compute_density_and_factor(fluid_, pairs, kernel_, factor_);  // BK17 Eq. 11
+  // The divergence solve closes the previous step (BK17 Algorithm 1, lines 7-9): it uses that dt.
+  stats.divergence = sph::solve_divergence(fluid_, pairs, factor_, previous_dt_s_, rho0,
+                                           settings_.solver.divergence, scratch_);
+  sph::compute_non_pressure_accelerations(fluid_, pairs, settings_.gravity_m_s2,
+                                          fluid.kinematic_viscosity_m2_s, kernel_.support_radius_m(),
+                                          accel_);
+  const double dt = sph::choose_time_step(settings_.time.step, fluid_, accel_, previous_dt_s_, r);
+  sph::predict_velocities(fluid_, accel_, dt);
+  sph::apply_xsph(fluid_, pairs, fluid.xsph_factor, xsph_scratch_);
+  stats.density = sph::solve_density(fluid_, pairs, factor_, dt, rho0, settings_.solver.density,
+                                     scratch_);
+  sph::advect_positions(fluid_, dt);
+  const BoundarySettings& b = settings_.boundary;
+  if (b.model == BoundaryModel::aabb)
+    sph::apply_aabb_boundary(fluid_, b.box_min_m, b.box_max_m, r, b.aabb);
+
+  ++step_;
+  time_s_ += dt;
+  previous_dt_s_ = dt;
+  stats.time_s = time_s_;
+  stats.dt_s = dt;
+  stats.max_speed_m_s = sph::max_speed_m_s(fluid_);
+  stats.cfl_number = sph::cfl_number(stats.max_speed_m_s, dt, r);
+  last_ = stats;
+
+  const bool has_box = b.model != BoundaryModel::none;
+  check_divergence(guard_, settings_.guard, step_, fluid_, has_box ? &b.box_min_m : nullptr,
+                   has_box ? &b.box_max_m : nullptr, stats.density,
+                   {settings_.solver.density.max_iterations,
+                    settings_.solver.density.max_density_error_percent},
+                   stats.divergence,
+                   {settings_.solver.divergence.max_iterations,
+                    settings_.solver.divergence.max_divergence_error_percent});
+  const PostStepContext context{fluid_, neighbors_, pairs_, kernel_, dt, step_, time_s_};
+  for (const PostStepHook& hook : post_step_hooks) hook(context);
+  return last_;
+}
+
+}  // namespace gsph::sim

@@ -1,0 +1,86 @@
+// One simulation of a case: the fluid (which is also the Gaussians), the static boundary and the
+// DFSPH time step (Bender & Koschier 2017, Algorithm 1). Colleague steps plug in after advection
+// through post_step_hooks (the Gaussian covariance update goes there).
+#pragma once
+#include <functional>
+#include <vector>
+
+#include "core/particle_set.h"
+#include "sim/case_settings.h"
+#include "sim/divergence_guard.h"
+#include "sim/step_stats.h"
+#include "sph/boundary_akinci2012.h"
+#include "sph/divergence_solve.h"
+#include "sph/kernels.h"
+#include "sph/neighborhood.h"
+#include "sph/pair_kernels.h"
+
+namespace gsph::sim {
+
+// What a post-step hook sees: the fluid after advection (mutable: a hook may update Gaussian
+// fields) and the step's neighbour lists and kernel gradients. The lists and gradients belong to the
+// positions at the START of the step (before advection) and the densities too; the velocities are
+// the new ones v(t + dt) that moved the particles: exactly the inputs of the implicit covariance
+// update Sigma(t+dt) = (I - dt grad v)^-1 Sigma (I - dt grad v)^-T with grad v from these pairs.
+struct PostStepContext {
+  ParticleSet& fluid;
+  const sph::Neighborhood& neighbors;
+  const sph::PairKernels& kernels;
+  const sph::Kernel& kernel;
+  double dt_s;
+  long step;      // the step just finished (1 for the first)
+  double time_s;  // simulated time after the step
+};
+
+using PostStepHook = std::function<void(const PostStepContext&)>;
+
+class Simulation {
+ public:
+  // Fluid from the case's fluid blocks.
+  explicit Simulation(const CaseSettings& settings);
+  // Fluid given (e.g. the Gaussians of a scene): masses are set to rho0 (2r)^3, densities to rho0.
+  Simulation(const CaseSettings& settings, ParticleSet fluid);
+
+  // One step: neighbours, densities and factors, divergence solve, non-pressure forces, time step,
+  // velocity prediction, density solve, advection, boundary, guard, hooks. Throws DivergenceError.
+  const StepStats& step();
+
+  const CaseSettings& settings() const { return settings_; }
+  const ParticleSet& fluid() const { return fluid_; }
+  ParticleSet& fluid() { return fluid_; }
+  // Null when the case has no boundary particles.
+  const sph::BoundaryParticles* boundary() const {
+    return boundary_.size() > 0 ? &boundary_ : nullptr;
+  }
+  const sph::Kernel& kernel() const { return kernel_; }
+  double time_s() const { return time_s_; }
+  long step_count() const { return step_; }
+  const StepStats& last_step() const { return last_; }
+  // The DFSPH factors of the last step ([n], factor_i = alpha_i / rho_i, see density_and_factor.h).
+  const std::vector<double>& factors() const { return factor_; }
+  const sph::Neighborhood& neighbors() const { return neighbors_; }
+
+  // Called in order after every step's advection and boundary handling.
+  std::vector<PostStepHook> post_step_hooks;
+
+ private:
+  void set_up_boundary();
+
+  CaseSettings settings_;
+  sph::Kernel kernel_;
+  ParticleSet fluid_;
+  sph::BoundaryParticles boundary_;
+  sph::Neighborhood neighbors_;
+  sph::PairKernels pairs_;
+  std::vector<double> factor_;
+  std::vector<Vec3> accel_;
+  std::vector<Vec3> xsph_scratch_;
+  sph::SolveScratch scratch_;
+  GuardState guard_;
+  StepStats last_;
+  double time_s_ = 0;
+  double previous_dt_s_ = 0;
+  long step_ = 0;
+};
+
+}  // namespace gsph::sim

@@ -1,0 +1,59 @@
+// Boundary particles after Akinci et al. 2012 ("Versatile rigid-fluid coupling for incompressible
+// SPH", SIGGRAPH): static particles sampled on the container walls and on solid boxes inside the
+// domain, each with the volume Psi_b = 1 / sum_k W_bk (Eq. 4), so that it contributes the mass
+// rho0 * Psi_b to fluid densities, DFSPH factors and pressure forces.
+#pragma once
+#include <vector>
+
+#include "core/settings_fields.h"
+#include "core/types.h"
+#include "sph/kernels.h"
+#include "sph/neighborhood.h"
+
+namespace gsph::sph {
+
+struct AkinciBoundarySettings {
+  // Lattice layers per wall. Two layers at spacing 2r cover the support h = 4r behind the
+  // innermost layer's neighbours (a fluid particle one spacing from the wall sees only the first).
+  int layers = 2;
+  // Extra distance of the first layer from each face, in spacings 2r. Psi_b = 1/sum W over a
+  // half-space overcompensates: a fluid lattice exactly one spacing from a two-layer wall starts at
+  // rho = 1.026 rho0 on a face and 1.047 rho0 in a corner (h = 4r, cubic spline), and removing that
+  // in the first step pushes corner particles into the wall. 0.05 spacing already puts every
+  // lattice particle at rho <= rho0 (measured on a filled box).
+  double wall_gap_spacings = 0.05;
+};
+
+template <class V>
+void visit_fields(V& v, AkinciBoundarySettings& s) {
+  v.integer("layers", s.layers, Range::closed(1, 8), "lattice layers of spacing 2r per wall");
+  v.number("wall_gap_spacings", s.wall_gap_spacings, Range::closed(0, 1), "spacings 2r");
+}
+
+struct BoundaryParticles {
+  std::vector<Vec3> position_m;
+  std::vector<double> volume_m3;  // Psi_b (Akinci 2012 Eq. 4)
+  std::vector<double> mass_kg;    // rho0 * Psi_b (Akinci 2012 Eq. 5: the particle's effective mass)
+  UniformGrid grid;               // over position_m with cell size = support radius; built once
+
+  std::size_t size() const { return position_m.size(); }
+};
+
+// Appends the walls of a closed container whose inner faces are the box [min, max]: `layers`
+// lattice layers outside the box. The first layer sits r + gap outside each face, so that a fluid
+// lattice starting r inside the face continues the boundary lattice (spacing 2r, plus the gap).
+void sample_container_walls(BoundaryParticles& boundary, const Vec3& box_min_m,
+                            const Vec3& box_max_m, double particle_radius_m,
+                            const AkinciBoundarySettings& settings);
+
+// Appends a solid box [min, max] inside the domain as a shell of `layers` lattice layers inside
+// its faces (the first r + gap inside each face; the interior deeper than the shell is left empty
+// because no fluid particle can see it).
+void sample_solid_box(BoundaryParticles& boundary, const Vec3& box_min_m, const Vec3& box_max_m,
+                      double particle_radius_m, const AkinciBoundarySettings& settings);
+
+// Builds the grid and sets volume_m3 = 1 / sum_k W_bk (self included) and mass_kg = rho0 * Psi_b.
+void finalize_boundary(BoundaryParticles& boundary, const Kernel& kernel,
+                       double rest_density_kg_m3);
+
+}  // namespace gsph::sph

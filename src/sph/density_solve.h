@@ -1,0 +1,47 @@
+// Constant-density solve of DFSPH: corrects the predicted velocities until the predicted density
+// error is within tolerance (Bender & Koschier 2017, Algorithm 3; stiffness Eq. 9).
+#pragma once
+#include <span>
+
+#include "core/particle_set.h"
+#include "core/settings_fields.h"
+#include "sph/divergence_solve.h"
+#include "sph/pair_kernels.h"
+#include "sph/solve_report.h"
+
+namespace gsph::sph {
+
+// Relaxation: each DFSPH iteration is a Jacobi step on the pressure system A q = e with the diagonal
+// 1/factor_i. Jacobi converges only if omega * lambda_max(D^-1 A) < 2. A Fourier analysis of the
+// fluid lattice (spacing 2r, h = 4r, cubic spline; the symbol of A is |sum_j sin(k.x_j) m gradW_j|^2)
+// gives lambda_max / D = 2.8 at k = 0.31 pi / spacing (3.2 at h = 2.15 spacings, 4.4 at 2.5), so
+// omega = 1 (BK17) amplifies that mode by 1.8 per iteration: harmless for the 2-5 iterations of
+// a typical step, an explosion when a hard step takes 100. omega = 0.5 (the weight IISPH uses,
+// Ihmsen et al. 2014) bounds every mode's factor by max(|1 - 0.5 * 2.8|, ...) = 0.41 at h = 4r.
+struct DensitySolveSettings {
+  double max_density_error_percent = 0.01;  // average, of rho0: SPlisHSPlasH's default and the
+                                            // paper's "termination < 1e-2" (percent)
+  int min_iterations = 2;    // SPlisHSPlasH default (BK17 Algorithm 3: "l < 2")
+  int max_iterations = 100;  // SPlisHSPlasH default
+  double warm_start_factor = 1.0;  // multiplies last step's stiffness sum (BK17 Sec. 4.3); 0 = off
+  double relaxation = 0.5;  // Jacobi weight omega on each iteration's stiffness, see below
+};
+
+template <class V>
+void visit_fields(V& v, DensitySolveSettings& s) {
+  v.number("max_density_error_percent", s.max_density_error_percent, Range::open_closed(0, 100),
+           "% of rho0, average over particles");
+  v.integer("min_iterations", s.min_iterations, Range::closed(0, 1e6), "iterations");
+  v.integer("max_iterations", s.max_iterations, Range::closed(1, 1e6), "iterations");
+  v.number("warm_start_factor", s.warm_start_factor, Range::closed(0, 1), "of last step's sum");
+  v.number("relaxation", s.relaxation, Range::open_closed(0, 1), "Jacobi weight omega");
+}
+
+// Reads x, v (the predicted v*), m, rho, factor and particles.kappa_density (last step's stiffness
+// sum q = p / rho^2); writes v, kappa_density and pressure_pa = rho^2 * sum q >= 0. Only
+// compression counts (rho* < rho0 at a free surface is no error), so every q_i >= 0.
+SolveReport solve_density(ParticleSet& particles, const StepPairs& pairs,
+                          std::span<const double> factor, double dt_s, double rest_density_kg_m3,
+                          const DensitySolveSettings& settings, SolveScratch& scratch);
+
+}  // namespace gsph::sph

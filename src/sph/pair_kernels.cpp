@@ -1,0 +1,31 @@
+#include "sph/pair_kernels.h"
+
+namespace gsph::sph {
+
+namespace {
+void fill_pairs(const NeighborList& list, const Kernel& kernel, std::span<const Vec3> queries,
+                std::span<const Vec3> points, std::vector<double>& w, std::vector<Vec3>& grad_w) {
+  w.resize(list.indices.size());
+  grad_w.resize(list.indices.size());
+  const std::size_t n = list.query_count();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+      const Vec3 r_ij = queries[i] - points[list.indices[k]];
+      w[k] = kernel.value(r_ij.norm());
+      grad_w[k] = kernel.gradient(r_ij);
+    }
+  }
+}
+}  // namespace
+
+void compute_pair_kernels(PairKernels& pairs, const Kernel& kernel,
+                          std::span<const Vec3> fluid_positions_m,
+                          std::span<const Vec3> boundary_positions_m, const Neighborhood& neighbors) {
+  fill_pairs(neighbors.fluid, kernel, fluid_positions_m, fluid_positions_m, pairs.fluid_w,
+             pairs.fluid_grad_w);
+  fill_pairs(neighbors.boundary, kernel, fluid_positions_m, boundary_positions_m, pairs.boundary_w,
+             pairs.boundary_grad_w);
+}
+
+}  // namespace gsph::sph

@@ -1,0 +1,32 @@
+// Kernel values and gradients of every neighbour pair of one step, computed once after the
+// neighbour search: positions stay fixed during both pressure solves, so their iterations reuse
+// these numbers instead of re-evaluating the kernel (the pair order is the neighbour lists' order).
+#pragma once
+#include <span>
+#include <vector>
+
+#include "core/types.h"
+#include "sph/kernels.h"
+#include "sph/neighborhood.h"
+
+namespace gsph::sph {
+
+struct PairKernels {
+  std::vector<double> fluid_w;        // [fluid pairs] W(|x_i - x_j|), aligned with neighbors.fluid
+  std::vector<Vec3> fluid_grad_w;     // [fluid pairs] grad_i W(x_i - x_j)
+  std::vector<double> boundary_w;     // [boundary pairs] W(|x_i - x_b|), aligned with neighbors.boundary
+  std::vector<Vec3> boundary_grad_w;  // [boundary pairs] grad_i W(x_i - x_b)
+};
+
+void compute_pair_kernels(PairKernels& pairs, const Kernel& kernel,
+                          std::span<const Vec3> fluid_positions_m,
+                          std::span<const Vec3> boundary_positions_m, const Neighborhood& neighbors);
+
+// What every SPH sum of one step reads: the lists, their kernel terms and the boundary masses.
+struct StepPairs {
+  const Neighborhood& neighbors;
+  const PairKernels& kernels;
+  std::span<const double> boundary_mass_kg;  // rho0 * Psi_b per boundary particle (empty: none)
+};
+
+}  // namespace gsph::sph

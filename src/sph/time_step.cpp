@@ -1,0 +1,31 @@
+#include "sph/time_step.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gsph::sph {
+
+double choose_time_step(const TimeStepSettings& settings, const ParticleSet& particles,
+                        std::span<const Vec3> accel_m_s2, double previous_dt_s,
+                        double particle_radius_m) {
+  if (settings.mode == TimeStepMode::fixed) return settings.dt_s;
+  double max_speed2 = 0;  // a max is exact in any order: no determinism concern
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    max_speed2 = std::max(
+        max_speed2, (particles.velocity_m_s[i] + previous_dt_s * accel_m_s2[i]).squaredNorm());
+  if (max_speed2 == 0) return settings.max_dt_s;
+  const double dt = settings.cfl_factor * 0.4 * (2 * particle_radius_m) / std::sqrt(max_speed2);
+  return std::clamp(dt, settings.min_dt_s, settings.max_dt_s);
+}
+
+double max_speed_m_s(const ParticleSet& particles) {
+  double max_speed2 = 0;
+  for (const Vec3& v : particles.velocity_m_s) max_speed2 = std::max(max_speed2, v.squaredNorm());
+  return std::sqrt(max_speed2);
+}
+
+double cfl_number(double max_speed_m_s, double dt_s, double particle_radius_m) {
+  return max_speed_m_s * dt_s / (2 * particle_radius_m);
+}
+
+}  // namespace gsph::sph

@@ -1,0 +1,41 @@
+// The time step: fixed (the paper: dt = 1e-3 s) or CFL-adaptive,
+// dt = cfl_factor * 0.4 * 2r / v_max clamped to [min_dt_s, max_dt_s] (the CFL rule of
+// SPlisHSPlasH, with v_max = max_i |v_i + dt_prev a_i| including the non-pressure accelerations).
+#pragma once
+#include <span>
+
+#include "core/particle_set.h"
+#include "core/settings_fields.h"
+
+namespace gsph::sph {
+
+enum class TimeStepMode { fixed, cfl };
+
+struct TimeStepSettings {
+  TimeStepMode mode = TimeStepMode::fixed;
+  double dt_s = 1e-3;         // fixed step and the first CFL step (the paper: 1e-3 s)
+  double cfl_factor = 1.0;    // SPlisHSPlasH default
+  double min_dt_s = 1e-5;     // lower clamp of the CFL step; below it the guard sees a stall
+  double max_dt_s = 5e-3;     // upper clamp (SPlisHSPlasH's dam-break scene uses 0.005)
+};
+
+template <class V>
+void visit_fields(V& v, TimeStepSettings& s) {
+  v.choice("mode", s.mode, {{"fixed", TimeStepMode::fixed}, {"cfl", TimeStepMode::cfl}},
+           "fixed dt_s or CFL-adaptive");
+  v.number("dt_s", s.dt_s, Range::positive(), "s");
+  v.number("cfl_factor", s.cfl_factor, Range::open_closed(0, 10), "dimensionless");
+  v.number("min_dt_s", s.min_dt_s, Range::positive(), "s");
+  v.number("max_dt_s", s.max_dt_s, Range::positive(), "s");
+}
+
+// The step to use now. `previous_dt_s` is the last step's dt (the first step: settings.dt_s).
+double choose_time_step(const TimeStepSettings& settings, const ParticleSet& particles,
+                        std::span<const Vec3> accel_m_s2, double previous_dt_s,
+                        double particle_radius_m);
+
+// max_i |v_i| and the CFL number v_max dt / (2r) (the fraction of a particle spacing per step).
+double max_speed_m_s(const ParticleSet& particles);
+double cfl_number(double max_speed_m_s, double dt_s, double particle_radius_m);
+
+}  // namespace gsph::sph
