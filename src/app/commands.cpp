@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "app/run_command.h"
 #include "app/render_command.h"
 #include "app/info_command.h"
 #include "app/validate_command.h"
@@ -13,6 +14,7 @@ struct CommandState {
   ValidateOptions validate;
   InfoOptions info;
   RenderCommandOptions render;
+  RunCommandOptions run;
 };
 CommandState& state() {
   static CommandState s;  // lives for the one parse of main(); not shared across threads
@@ -22,6 +24,11 @@ CommandState& state() {
 
 void register_commands(CLI::App& cli) {
   CommandState& s = state();
+  CLI::App* run = cli.add_subcommand("run", "run a case file; writes the run directory");
+  run->add_option("case", s.run.case_file, "case file (JSON)")->required();
+  run->add_option("-o,--output", s.run.output_dir, "run directory (default: runs/<case name>)");
+  run->add_option("--set", s.run.overrides, "override a case value: key.path=value (repeatable)");
+  run->add_flag("--quiet", s.run.quiet, "no progress line");
   add_render_command(cli, s.render);
   CLI::App* validate = cli.add_subcommand("validate", "run validation cases; exit 1 if any fails");
   validate->add_option("names", s.validate.names, "case names (default: all)");
@@ -33,6 +40,7 @@ void register_commands(CLI::App& cli) {
 
 int run_selected(CLI::App& cli) {
   CommandState& s = state();
+  if (cli.got_subcommand("run")) return run_run(s.run);
   if (cli.got_subcommand("render")) return run_render(s.render);
   if (cli.got_subcommand("validate")) return run_validate(s.validate);
   if (cli.got_subcommand("info")) return run_info(s.info);

@@ -1,0 +1,9 @@
+add_library(gsph_sim
+  case_settings.cpp
+  divergence_guard.cpp
+  initial_state.cpp
+  simulation.cpp
+  run_directory.cpp
+  run_case.cpp
+)
+target_link_libraries(gsph_sim PUBLIC gsph_sph gsph_io)
