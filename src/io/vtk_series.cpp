@@ -8,12 +8,14 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkStringArray.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkUnsignedIntArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -41,22 +43,43 @@ void set_matrix(vtkDoubleArray* a, std::size_t i, const Mat3& m) {
   a->SetTypedTuple(static_cast<vtkIdType>(i), row_major);
 }
 
+// Points as double coordinates with one vertex cell each (ParaView draws vertices as points).
+vtkSmartPointer<vtkPolyData> vertex_cloud(const std::vector<Vec3>& positions) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(positions.size()));
+  vtkNew<vtkCellArray> vertices;
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    points->SetPoint(static_cast<vtkIdType>(i), positions[i].data());
+    const vtkIdType id = static_cast<vtkIdType>(i);
+    vertices->InsertNextCell(1, &id);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetVerts(vertices);
+  return poly;
+}
+
+void write_poly_data(const std::string& path, vtkPolyData* poly) {
+  const std::string temporary = temporary_path_for(path);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(temporary.c_str());
+  writer->SetInputData(poly);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) {
+    std::remove(temporary.c_str());
+    throw InputError(path + ": VTK could not write the file (directory writable? disk full?)");
+  }
+  commit_temporary(temporary, path);
+}
+
 }  // namespace
 
 void write_vtp(const std::string& path, const ParticleSet& particles, const VtkFrameMeta& meta) {
   const std::size_t n = particles.size();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(n));
-  vtkNew<vtkCellArray> vertices;
-  for (std::size_t i = 0; i < n; ++i) {
-    points->SetPoint(static_cast<vtkIdType>(i), particles.position_m[i].data());
-    const vtkIdType id = static_cast<vtkIdType>(i);
-    vertices->InsertNextCell(1, &id);
-  }
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(points);
-  poly->SetVerts(vertices);
+  vtkSmartPointer<vtkPolyData> poly = vertex_cloud(particles.position_m);
 
   auto velocity = make_array("velocity", 3, n);
   auto density = make_array("density", 1, n);
@@ -121,18 +144,19 @@ void write_vtp(const std::string& path, const ParticleSet& particles, const VtkF
   poly->GetFieldData()->AddArray(step);
   poly->GetFieldData()->AddArray(name);
 
-  const std::string temporary = temporary_path_for(path);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(temporary.c_str());
-  writer->SetInputData(poly);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) {
-    std::remove(temporary.c_str());
-    throw InputError(path + ": VTK could not write the file (directory writable? disk full?)");
+  write_poly_data(path, poly);
+}
+
+void write_points_vtp(const std::string& path, const std::vector<Vec3>& positions,
+                      const std::vector<std::pair<std::string, std::vector<double>>>& scalars) {
+  vtkSmartPointer<vtkPolyData> poly = vertex_cloud(positions);
+  for (const auto& [name, values] : scalars) {
+    GSPH_CHECK(values.size() == positions.size(), "one value per point");
+    auto a = make_array(name.c_str(), 1, values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) a->SetValue(static_cast<vtkIdType>(i), values[i]);
+    poly->GetPointData()->AddArray(a);
   }
-  commit_temporary(temporary, path);
+  write_poly_data(path, poly);
 }
 
 VtkSeries::VtkSeries(std::string dir, std::string name)
@@ -147,6 +171,30 @@ void VtkSeries::write_frame(const ParticleSet& particles, const VtkFrameMeta& me
   file << name_ << '_' << std::setw(6) << std::setfill('0') << entries_.size() << ".vtp";
   write_vtp(dir_ + "/" + file.str(), particles, meta);
   entries_.push_back({meta.time_s, file.str()});
+  write_pvd();
+}
+
+VtkSeries VtkSeries::reopen(std::string dir, std::string name) {
+  VtkSeries series(std::move(dir), std::move(name));
+  std::ifstream in(series.pvd_path_);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto t = line.find("timestep=\"");
+    const auto f = line.find("file=\"");
+    if (t == std::string::npos || f == std::string::npos) continue;
+    const auto f_end = line.find('"', f + 6);
+    series.entries_.push_back({std::stod(line.substr(t + 10)), line.substr(f + 6, f_end - f - 6)});
+  }
+  return series;
+}
+
+void VtkSeries::add_existing(double time_s, const std::string& file) {
+  entries_.push_back({time_s, file});
+  write_pvd();
+}
+
+void VtkSeries::keep_frames_until(double time_s) {
+  std::erase_if(entries_, [&](const Entry& e) { return e.time_s > time_s; });
   write_pvd();
 }
 

@@ -21,13 +21,23 @@ struct VtkFrameMeta {
 // (9), scale_axis_0..2 (3 each), seeded. Field data: time, step, case_name.
 void write_vtp(const std::string& path, const ParticleSet& particles, const VtkFrameMeta& meta);
 
+// Writes static points (boundary particles) with one scalar array per (name, values) pair.
+void write_points_vtp(const std::string& path, const std::vector<Vec3>& positions,
+                      const std::vector<std::pair<std::string, std::vector<double>>>& scalars);
+
 // A time series of .vtp files in a directory, indexed by a .pvd collection.
 class VtkSeries {
  public:
   // dir: where the files go (created); name: file stem ("fluid" -> fluid_000000.vtp, fluid.pvd).
   VtkSeries(std::string dir, std::string name);
+  // Re-reads the entries of an existing .pvd in dir (for a resumed run); none if it is absent.
+  static VtkSeries reopen(std::string dir, std::string name);
 
   void write_frame(const ParticleSet& particles, const VtkFrameMeta& meta);
+  // Adds an already written file (relative to dir) at time_s, e.g. a static boundary for all times.
+  void add_existing(double time_s, const std::string& file);
+  // Keeps only the frames with time <= time_s (a resumed run continues after them).
+  void keep_frames_until(double time_s);
   const std::string& pvd_path() const { return pvd_path_; }
   std::size_t frame_count() const { return entries_.size(); }
 
