@@ -6,4 +6,4 @@ add_library(gsph_sim
   run_directory.cpp
   run_case.cpp
 )
-target_link_libraries(gsph_sim PUBLIC gsph_sph gsph_io)
+target_link_libraries(gsph_sim PUBLIC gsph_sph gsph_io gsph_reference)

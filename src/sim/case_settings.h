@@ -9,6 +9,7 @@
 #include "core/settings_fields.h"
 #include "core/types.h"
 #include "gaussian/covariance_update.h"
+#include "reference/direct_density_solve.h"
 #include "sim/divergence_guard.h"
 #include "sph/boundary_aabb.h"
 #include "sph/boundary_akinci2012.h"
@@ -109,15 +110,25 @@ void visit_fields(V& v, TimeSettings& s) {
   v.number("end_time_s", s.end_time_s, Range::positive(), "s");
 }
 
+// How the constant-density step is solved: DFSPH's projected Jacobi iteration, or the SuiteSparse
+// direct solve of the same system with an active-set loop (issue 7; small scenes only).
+enum class PressureSolver { iterative, direct };
+
 struct SolverSettings {
   sph::DivergenceSolveSettings divergence;
   sph::DensitySolveSettings density;
+  PressureSolver pressure = PressureSolver::iterative;  // DFSPH (BK17 Algorithm 3)
+  reference::DirectDensitySolveSettings direct;         // used when pressure = "direct"
 };
 
 template <class V>
 void visit_fields(V& v, SolverSettings& s) {
   v.section("divergence", s.divergence);
   v.section("density", s.density);
+  v.choice("pressure", s.pressure,
+           {{"iterative", PressureSolver::iterative}, {"direct", PressureSolver::direct}},
+           "iterative (DFSPH) | direct (SuiteSparse, active set; small scenes)");
+  v.section("direct", s.direct);
 }
 
 struct OutputSettings {

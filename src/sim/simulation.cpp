@@ -2,6 +2,7 @@
 
 #include "sim/covariance_hook.h"
 #include "sim/initial_state.h"
+#include "reference/direct_density_solve.h"
 #include "sph/advect.h"
 #include "sph/boundary_aabb.h"
 #include "sph/density_and_factor.h"
@@ -59,8 +60,13 @@ const StepStats& Simulation::step() {
   const double dt = sph::choose_time_step(settings_.time.step, fluid_, accel_, previous_dt_s_, r);
   sph::predict_velocities(fluid_, accel_, dt);
   sph::apply_xsph(fluid_, pairs, fluid.xsph_factor, xsph_scratch_);
-  stats.density = sph::solve_density(fluid_, pairs, factor_, dt, rho0, settings_.solver.density,
-                                     scratch_);
+  for (const PreDensitySolveHook& hook : pre_density_solve_hooks)
+    hook({fluid_, pairs, factor_, dt, step_ + 1});
+  if (settings_.solver.pressure == PressureSolver::direct)
+    stats.density = reference::solve_density_direct(fluid_, pairs, dt, rho0, settings_.solver.direct);
+  else
+    stats.density = sph::solve_density(fluid_, pairs, factor_, dt, rho0, settings_.solver.density,
+                                       scratch_);
   sph::advect_positions(fluid_, dt);
   const BoundarySettings& b = settings_.boundary;
   if (b.model == BoundaryModel::aabb)

@@ -34,6 +34,18 @@ struct PostStepContext {
 
 using PostStepHook = std::function<void(const PostStepContext&)>;
 
+// What a pre-density-solve hook sees: the fluid with the predicted velocities v*, the step's pairs,
+// factors and dt, exactly the inputs of the constant-density solve (to compare solvers on them).
+struct DensitySolveContext {
+  const ParticleSet& fluid;
+  const sph::StepPairs& pairs;
+  const std::vector<double>& factor;
+  double dt_s;
+  long step;  // the step being taken (1 for the first)
+};
+
+using PreDensitySolveHook = std::function<void(const DensitySolveContext&)>;
+
 class Simulation {
  public:
   // Fluid from the case's fluid blocks.
@@ -62,6 +74,8 @@ class Simulation {
 
   // Called in order after every step's advection and boundary handling.
   std::vector<PostStepHook> post_step_hooks;
+  // Called in order right before every step's constant-density solve.
+  std::vector<PreDensitySolveHook> pre_density_solve_hooks;
 
  private:
   void set_up_boundary();

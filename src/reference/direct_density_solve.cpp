@@ -1,0 +1,73 @@
+#include "reference/direct_density_solve.h"
+
+#include <algorithm>
+
+#include "sph/pressure_update.h"
+
+namespace gsph::reference {
+
+double average_compression_percent(const Vector& error, double rest_density_kg_m3) {
+  double sum = 0;  // index order: deterministic
+  for (Eigen::Index i = 0; i < error.size(); ++i) sum += std::max(error[i], 0.0) / rest_density_kg_m3;
+  return error.size() > 0 ? 100.0 * sum / static_cast<double>(error.size()) : 0.0;
+}
+
+sph::SolveReport solve_density_direct(ParticleSet& particles, const sph::StepPairs& pairs,
+                                      double dt_s, double rest_density_kg_m3,
+                                      const DirectDensitySolveSettings& settings,
+                                      DirectDensitySolveDetails* details) {
+  const std::size_t n = particles.size();
+  DirectDensitySolveDetails local;
+  DirectDensitySolveDetails& out = details != nullptr ? *details : local;
+  out = {};
+  sph::SolveReport report;
+  const DensitySystem system = assemble_system(particles, pairs);
+  out.timings.assembly_s = system.assembly_s;
+  const Vector initial_error = predicted_density_error(particles, pairs, dt_s, rest_density_kg_m3);
+  const Vector b = -initial_error / (dt_s * dt_s);
+  report.initial_error_percent = average_compression_percent(initial_error, rest_density_kg_m3);
+  const double threshold = settings.activation_error_percent / 100 * rest_density_kg_m3;
+  // A particle without neighbours has A_ii = 0 (no pressure can act on it): never in the set.
+  // Start from every other particle: starting from the compressed ones only would grow the set
+  // one layer per factorisation in a column whose compression sits at the floor.
+  std::vector<char> active(n);
+  for (std::size_t i = 0; i < n; ++i) active[i] = system.diagonal[i] < 0;
+  Vector q = Vector::Zero(n);
+  Vector error = initial_error;
+  while (report.iterations < settings.max_active_set_iterations) {
+    const DirectSolveResult solved =
+        solve_on_active_set(system, b, active, default_factorization(system));
+    ++report.iterations;
+    out.timings.assembly_s += solved.timings.assembly_s;
+    out.timings.factorization_s += solved.timings.factorization_s;
+    out.timings.solve_s += solved.timings.solve_s;
+    out.relative_residual = solved.relative_residual;
+    if (!solved.factorization_ok) break;
+    q = solved.q;
+    error = initial_error + (dt_s * dt_s) * (system.A * q);
+    report.history_percent.push_back(average_compression_percent(error, rest_density_kg_m3));
+    bool changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      const bool keep = active[i] ? q[i] > 0 : system.diagonal[i] < 0 && error[i] > threshold;
+      changed = changed || keep != static_cast<bool>(active[i]);
+      active[i] = keep;
+    }
+    if (!changed) {
+      out.active_set_stable = true;
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) q[i] = std::max(q[i], 0.0);  // only if the loop gave up
+  std::copy(q.data(), q.data() + n, particles.kappa_density.begin());
+  sph::apply_stiffness_to_velocities(particles, pairs, {q.data(), n}, dt_s);  // v += dt G q
+  const Vector final_error = predicted_density_error(particles, pairs, dt_s, rest_density_kg_m3);
+  for (std::size_t i = 0; i < n; ++i) {
+    particles.pressure_pa[i] = q[i] * particles.density_kg_m3[i] * particles.density_kg_m3[i];
+    out.active_particles += q[i] > 0;
+  }
+  report.final_error_percent = average_compression_percent(final_error, rest_density_kg_m3);
+  report.converged = out.active_set_stable;
+  return report;
+}
+
+}  // namespace gsph::reference
