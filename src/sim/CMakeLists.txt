@@ -3,6 +3,7 @@ add_library(gsph_sim
   divergence_guard.cpp
   initial_state.cpp
   simulation.cpp
+  covariance_hook.cpp
   run_directory.cpp
   run_case.cpp
 )

@@ -1,0 +1,16 @@
+// The Gaussian covariance update as a post-step hook of the simulation (issue 4: after each DFSPH
+// step, one more pass over the neighbour lists). Added by the Simulation when the case's
+// "covariance" section has enabled = true.
+#pragma once
+#include "gaussian/covariance_update.h"
+#include "sim/simulation.h"
+
+namespace gsph::sim {
+
+// Runs gaussian::update_covariances on the step's fluid, neighbour lists and kernel. The lists
+// are those of the start of the step (the particles have moved by v dt since): pairs that left
+// the support contribute zero, pairs that entered it during the step are missed until the next.
+// A singular step matrix is reported on stderr (step, count, first particle) and Sigma kept there.
+PostStepHook covariance_update_hook(const gaussian::CovarianceSettings& settings);
+
+}  // namespace gsph::sim
