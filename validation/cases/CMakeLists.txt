@@ -9,8 +9,9 @@ add_library(gsph_cases
   covariance_shear.cpp
   covariance_rotation.cpp
   covariance_stretch.cpp
+  covariance_dynamic.cpp
 )
 target_include_directories(gsph_cases PUBLIC ${GSPH_SOURCE_DIR})
-target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian)
+target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian gsph_sim)
 # The shipped scenes, for the cases that run on the real donut scene.
 target_compile_definitions(gsph_cases PRIVATE GSPH_SCENES_DIR="${GSPH_SOURCE_DIR}/cases/scenes")

@@ -1,4 +1,5 @@
 #include "validation/cases/case_result.h"
+#include "validation/cases/covariance_dynamic.h"
 #include "validation/cases/covariance_rotation.h"
 #include "validation/cases/covariance_shear.h"
 #include "validation/cases/covariance_stretch.h"
@@ -17,6 +18,8 @@ const std::vector<CaseEntry>& all_cases() {
        run_covariance_rotation},
       {"covariance_stretch", "det Sigma under trace-free strain: second-order volume change",
        run_covariance_stretch},
+      {"covariance_dynamic", "det Sigma / det Sigma0 after a small dam break, three integrators",
+       run_covariance_dynamic},
   };
   return cases;
 }

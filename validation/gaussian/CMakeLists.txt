@@ -9,3 +9,6 @@ gsph_add_test(filling_test
 gsph_add_test(filling_cases_test LABEL validation
   SOURCES filling_cases_test.cpp
   LIBS gsph_cases gsph_io)
+gsph_add_test(covariance_dynamic_test LABEL validation
+  SOURCES covariance_dynamic_test.cpp
+  LIBS gsph_cases gsph_sim)

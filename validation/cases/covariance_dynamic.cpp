@@ -1,0 +1,105 @@
+#include "validation/cases/covariance_dynamic.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "gaussian/covariance_update.h"
+#include "gaussian/velocity_gradient.h"
+#include "io/atomic_file.h"
+#include "sim/simulation.h"
+
+namespace gsph::validation {
+
+namespace {
+
+using gaussian::CovarianceIntegrator;
+
+// The project's small dam break (cases/default.json): a 0.1 x 0.05 x 0.2 m column in a
+// 0.3 x 0.05 x 0.25 m box with Akinci 2012 walls, r = 5 mm (1000 particles), 0.5 s.
+sim::CaseSettings dam_break() {
+  sim::CaseSettings s;
+  s.description = "covariance_dynamic: small dam break driving the covariance update";
+  s.fluid.particle_radius_m = 0.005;
+  s.time.step.mode = sph::TimeStepMode::cfl;
+  s.time.step.dt_s = 1e-3;
+  s.time.step.max_dt_s = 2e-3;
+  s.time.end_time_s = 0.5;
+  s.boundary.model = sim::BoundaryModel::akinci2012;
+  s.boundary.box_min_m = Vec3::Zero();
+  s.boundary.box_max_m = Vec3(0.3, 0.05, 0.25);
+  sim::FluidBlockSettings block;
+  block.min_m = Vec3::Zero();
+  block.max_m = Vec3(0.1, 0.05, 0.2);
+  s.fluid_blocks = {block};
+  s.covariance.enabled = false;  // this case runs the three integrators itself, below
+  return s;
+}
+
+double quantile(std::vector<double> values, double q) {
+  std::sort(values.begin(), values.end());
+  const std::size_t k = static_cast<std::size_t>(q * (values.size() - 1) + 0.5);
+  return values[k];
+}
+
+}  // namespace
+
+CaseResult run_covariance_dynamic(const CaseOptions& options) {
+  CaseResult r;
+  r.name = "covariance_dynamic";
+  sim::Simulation simulation(dam_break());
+  const std::size_t n = simulation.fluid().size();
+  const CovarianceIntegrator integrators[3] = {CovarianceIntegrator::implicit_euler,
+                                               CovarianceIntegrator::exponential,
+                                               CovarianceIntegrator::cayley};
+  const char* names[3] = {"implicit_euler", "exponential", "cayley"};
+  // One covariance copy per integrator, all driven by the same gradients (Sigma does not feed back
+  // into the dynamics). The simulation never reorders its particles, so index i stays particle i.
+  ParticleSet copies[3];
+  for (ParticleSet& c : copies) {
+    c.resize(n);
+    c.covariance_m2 = simulation.fluid().covariance_m2;
+  }
+  const std::vector<Mat3> initial = simulation.fluid().covariance_m2;
+  std::size_t singular[3] = {0, 0, 0};
+  simulation.post_step_hooks.push_back([&](const sim::PostStepContext& context) {
+    const gaussian::VelocityGradients g = gaussian::compute_velocity_gradients(
+        context.fluid, context.neighbors.fluid, context.kernel, {});
+    for (int k = 0; k < 3; ++k) {
+      gaussian::CovarianceSettings settings;
+      settings.integrator = integrators[k];
+      singular[k] += gaussian::update_covariances_with_gradients(copies[k], g.gradient_1_s,
+                                                                 context.dt_s, settings).singular;
+    }
+  });
+  while (simulation.time_s() < simulation.settings().time.end_time_s) simulation.step();
+  r.report("steps", static_cast<double>(simulation.step_count()), "CFL steps to t = 0.5 s");
+  std::vector<double> ratios[3];
+  for (int k = 0; k < 3; ++k) {
+    double min_eigenvalue_ratio = 1e300;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Mat3& s = copies[k].covariance_m2[i];
+      ratios[k].push_back(s.determinant() / initial[i].determinant());
+      const double lambda_min = Eigen::SelfAdjointEigenSolver<Mat3>(s).eigenvalues().minCoeff();
+      min_eigenvalue_ratio = std::min(min_eigenvalue_ratio, lambda_min / initial[i].trace());
+    }
+    const std::string key = names[k];
+    r.at_least(key + ".min_eigenvalue_over_trace_sigma0", min_eigenvalue_ratio, 1e-300,
+               "issue 4: every integrator keeps Sigma positive definite");
+    r.report(key + ".singular_steps", static_cast<double>(singular[k]), "(I - dt L) singular: kept Sigma");
+    for (auto [label, q] : {std::pair{"min", 0.0}, std::pair{"p05", 0.05}, std::pair{"median", 0.5},
+                            std::pair{"p95", 0.95}, std::pair{"max", 1.0}})
+      r.report(key + ".det_ratio_" + label, quantile(ratios[k], q), "det Sigma / det Sigma0 at t = 0.5 s");
+  }
+  if (!options.report_dir.empty()) {
+    write_metrics_csv(r, options.report_dir + "/covariance_dynamic.csv");
+    std::ostringstream csv;
+    csv << "particle,implicit_euler,exponential,cayley\n";
+    csv.precision(17);
+    for (std::size_t i = 0; i < n; ++i)
+      csv << i << "," << ratios[0][i] << "," << ratios[1][i] << "," << ratios[2][i] << "\n";
+    io::write_file_atomically(options.report_dir + "/covariance_dynamic_det_ratio.csv", csv.str());
+  }
+  return r;
+}
+
+}  // namespace gsph::validation
