@@ -78,6 +78,7 @@ BENCHMARK(BM_RasterizeSphereShell)
     ->ArgsProduct({{100000, 1000000}, {0, 3}})
     ->ArgNames({"gaussians", "sh_degree"})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 void BM_RasterizeDonut(benchmark::State& state) {
@@ -95,7 +96,7 @@ void BM_RasterizeDonut(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(render::rasterize(scene, camera, {}));
   report(state, scene, camera);
 }
-BENCHMARK(BM_RasterizeDonut)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_RasterizeDonut)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
 

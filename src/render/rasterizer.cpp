@@ -17,22 +17,29 @@ namespace {
 
 constexpr int kTilePixels = kTileSize * kTileSize;
 
-// Pixel box (inclusive) outside which a Gaussian's alpha is certainly below 1/255, so skipping
-// those pixels changes nothing. alpha >= 1/255 needs d^T conic d <= 2 ln(255 o), and then
-// |dx| <= sqrt(2 ln(255 o) cov_xx) (the extent of that ellipse). One pixel of margin covers the
-// float rounding of the bound; a pixel that is inside the box is tested by the exact rule.
-struct PixelBox {
-  int x_min, y_min, x_max, y_max;
+// What compositing needs of one visible Gaussian, prepared once per frame. The pixel-skipping
+// fields only avoid work that would have no effect: alpha >= 1/255 needs power >= ln(1/(255 o)),
+// i.e. Q = d^T conic d <= 2 ln(255 o). With 1e-3 of margin on the exponent (float exp and log
+// are good to ~1e-7 relative), pixels beyond it are skipped exactly as the reference skips them.
+struct Splat {
+  float x_px, y_px, conic_xx, conic_xy, conic_yy, opacity;
+  float skip_below;  // exponent: ln(1/(255 o)) - 1e-3
+  float q_limit;     // -2 skip_below: the ellipse Q <= q_limit holds every pixel that can contribute
+  int y_min, y_max;  // rows the ellipse reaches (+1 px for the rounding of this bound)
+  Eigen::Vector3f color;
 };
-PixelBox reach_box(const ProjectedGaussian& g) {
-  const float level = 2.0f * std::log(255.0f * g.opacity);
-  if (!(level > 0.0f)) return {0, 0, -1, -1};  // opacity < 1/255: contributes nowhere
-  const float reach_x = std::sqrt(level * g.cov_xx) * 1.001f + 1.0f;
-  const float reach_y = std::sqrt(level * g.cov_yy) * 1.001f + 1.0f;
-  auto lo = [](float v) { return int(std::max(-1.0f, std::floor(v))); };
-  auto hi = [](float v, int limit) { return int(std::min(float(limit), std::ceil(v))); };
-  return {lo(g.x_px - reach_x), lo(g.y_px - reach_y), hi(g.x_px + reach_x, 1 << 30),
-          hi(g.y_px + reach_y, 1 << 30)};
+
+Splat make_splat(const ProjectedGaussian& g, const Eigen::Vector3f& color) {
+  Splat s{g.x_px, g.y_px, g.conic_xx, g.conic_xy, g.conic_yy, g.opacity, 0, 0, 0, -1, color};
+  s.skip_below = std::log(kMinAlpha / g.opacity) - 1e-3f;
+  s.q_limit = -2.0f * s.skip_below;
+  if (!(s.q_limit > 0.0f)) return s;  // opacity <= 1/255: contributes nowhere
+  // Rows with a solution of Q <= q_limit: dy^2 <= q_limit * a / (a c - b^2) (the ellipse's extent).
+  const float det = g.conic_xx * g.conic_yy - g.conic_xy * g.conic_xy;
+  const float reach_y = std::sqrt(s.q_limit * g.conic_xx / det) + 1.0f;
+  s.y_min = int(std::max(-1.0f, std::floor(g.y_px - reach_y)));
+  s.y_max = int(std::min(float(1 << 30), std::ceil(g.y_px + reach_y)));
+  return s;
 }
 
 struct TileLists {
@@ -80,8 +87,7 @@ TileLists bin_and_sort(const std::vector<ProjectedGaussian>& projected, const Ti
 // Composites one tile: for each pixel, Gaussians in list order; alpha by splat_alpha, stop before
 // T would drop below 1e-4, C += c alpha T; then C + T background. The loop runs Gaussian-outer,
 // pixel-inner, which gives each pixel the same sequence of operations as a per-pixel loop.
-void composite_tile(int tile_x, int tile_y, const std::vector<ProjectedGaussian>& projected,
-                    const std::vector<Eigen::Vector3f>& colors, std::span<const Index> list,
+void composite_tile(int tile_x, int tile_y, const std::vector<Splat>& splats, std::span<const Index> list,
                     const Eigen::Vector3f& background, Image& image) {
   const int x0 = tile_x * kTileSize, y0 = tile_y * kTileSize;
   const int x1 = std::min(x0 + kTileSize, image.width_px), y1 = std::min(y0 + kTileSize, image.height_px);
@@ -93,23 +99,26 @@ void composite_tile(int tile_x, int tile_y, const std::vector<ProjectedGaussian>
   int remaining = tile_w * (y1 - y0);
   for (const Index i : list) {
     if (remaining == 0) break;
-    const ProjectedGaussian& g = projected[i];
-    const PixelBox box = reach_box(g);
-    const int bx0 = std::max(x0, box.x_min), bx1 = std::min(x1 - 1, box.x_max);
-    const int by0 = std::max(y0, box.y_min), by1 = std::min(y1 - 1, box.y_max);
-    const Eigen::Vector3f& c = colors[i];
-    // Below this exponent o exp(power) < exp(-1e-3)/255 < 1/255 even after float rounding of exp
-    // (~1e-7 relative): skipping those pixels before the exp is exact.
-    const float skip_below = std::log(kMinAlpha / g.opacity) - 1e-3f;
-    for (int y = by0; y <= by1; ++y) {
+    const Splat& g = splats[i];
+    const Eigen::Vector3f& c = g.color;
+    for (int y = std::max(y0, g.y_min); y <= std::min(y1 - 1, g.y_max); ++y) {
       const float dy = g.y_px - float(y);
-      for (int x = bx0; x <= bx1; ++x) {
+      // Columns of this row inside Q <= q_limit: a dx^2 + 2 b dy dx + (c dy^2 - q_limit) <= 0,
+      // widened by 1 px for rounding; dx = x_px - x.
+      const float discriminant =
+          g.conic_xy * g.conic_xy * dy * dy - g.conic_xx * (g.conic_yy * dy * dy - g.q_limit);
+      if (discriminant < 0.0f) continue;
+      const float half_width = std::sqrt(discriminant) / g.conic_xx + 1.0f;
+      const float centre_x = g.x_px + g.conic_xy * dy / g.conic_xx;
+      const int xa = std::max(x0, int(std::max(-1.0f, std::floor(centre_x - half_width))));
+      const int xb = std::min(x1 - 1, int(std::min(float(1 << 30), std::ceil(centre_x + half_width))));
+      for (int x = xa; x <= xb; ++x) {
         const int p = (y - y0) * tile_w + (x - x0);
         if (done[p]) continue;
         // splat_alpha's rule, written out so that the cheap exponent test comes first.
         const float dx = g.x_px - float(x);
         const float power = -0.5f * (g.conic_xx * dx * dx + g.conic_yy * dy * dy) - g.conic_xy * dx * dy;
-        if (power > 0.0f || power < skip_below) continue;
+        if (power > 0.0f || power < g.skip_below) continue;
         const float alpha = std::min(kMaxAlpha, g.opacity * std::exp(power));
         if (alpha < kMinAlpha) continue;
         const float test_t = transmittance[p] * (1.0f - alpha);
@@ -174,6 +183,11 @@ Image rasterize(const ParticleSet& particles, const Camera& camera, const Raster
           ? view_dependent_colors(particles, camera, settings.color_correction)
           : std::vector<Eigen::Vector3f>(precomputed_colors.begin(), precomputed_colors.end());
 
+  std::vector<Splat> splats(n);
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(n); ++i)
+    if (projected[i].visible) splats[i] = make_splat(projected[i], colors[i]);
+
   const TileGrid grid = tile_grid(camera);
   const TileLists lists = bin_and_sort(projected, grid);
   Image image;
@@ -189,8 +203,8 @@ Image rasterize(const ParticleSet& particles, const Camera& camera, const Raster
   for (std::ptrdiff_t tile = 0; tile < n_tiles; ++tile) {
     const std::span<const Index> list(lists.entries.data() + lists.begin[tile],
                                       lists.begin[tile + 1] - lists.begin[tile]);
-    composite_tile(int(tile % grid.tiles_x), int(tile / grid.tiles_x), projected, colors, list,
-                   settings.background, image);
+    composite_tile(int(tile % grid.tiles_x), int(tile / grid.tiles_x), splats, list, settings.background,
+                   image);
   }
   return image;
 }

@@ -111,6 +111,11 @@ TEST(Rasterizer, TiledMatchesBruteForceOnRandomScenes) {
     EXPECT_GT(culled, 10);
     EXPECT_GT(multi_tile, 50);
   }
+  // Needle-like and very large splats (axis ratios up to 300) for the per-row pixel spans.
+  const ParticleSet needles = test::random_scene(9, 200, 1, 1.0, 0.8, 0.3, 3.0, 0.001, 0.3);
+  const float difference = max_difference(rasterize(needles, camera, {}), brute_force_render(needles, camera, {0, 0, 0}));
+  std::cout << "needles max |tiled - brute force| = " << difference << "\n";
+  EXPECT_LE(difference, 1e-6f);
 }
 
 TEST(Rasterizer, BitwiseIdenticalForOneAndTwoThreads) {
