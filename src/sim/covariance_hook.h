@@ -7,9 +7,10 @@
 
 namespace gsph::sim {
 
-// Runs gaussian::update_covariances on the step's fluid, neighbour lists and kernel. The lists
-// are those of the start of the step (the particles have moved by v dt since): pairs that left
-// the support contribute zero, pairs that entered it during the step are missed until the next.
+// Runs gaussian::update_covariances on the step's fluid, neighbour lists and kernel as the
+// PostStepContext hands them over (its comment says to which positions the lists belong); the
+// kernel gradients are evaluated at the current positions, so a pair that has left the support
+// contributes zero.
 // A singular step matrix is reported on stderr (step, count, first particle) and Sigma kept there.
 PostStepHook covariance_update_hook(const gaussian::CovarianceSettings& settings);
 
