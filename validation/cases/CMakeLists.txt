@@ -3,6 +3,8 @@ add_library(gsph_cases
   case_result.cpp
   registry.cpp
   kernel_moments.cpp
+  density_solve_capture.cpp
+  implicit_pressure.cpp
   filling_shapes.cpp
   filling_solid.cpp
   covariance_lattice.cpp

@@ -1,0 +1,1 @@
+gsph_add_bench(implicit_pressure_bench SOURCES implicit_pressure_bench.cpp LIBS gsph_reference gsph_sim)

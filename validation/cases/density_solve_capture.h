@@ -1,0 +1,31 @@
+// The inputs of one constant-density solve, copied out of a running simulation (fluid with the
+// predicted velocities v*, neighbour lists, pair kernels, boundary masses, factors, dt), so that
+// the iterative and the direct solve can be run side by side on exactly the same system.
+#pragma once
+#include <vector>
+
+#include "core/particle_set.h"
+#include "sim/case_settings.h"
+#include "sph/neighborhood.h"
+#include "sph/pair_kernels.h"
+
+namespace gsph::validation {
+
+struct CapturedDensitySolve {
+  ParticleSet fluid;  // velocities are v*, kappa_density is last step's stiffness sum
+  sph::Neighborhood neighbors;
+  sph::PairKernels kernels;
+  std::vector<double> boundary_mass_kg;
+  std::vector<double> factor;
+  double dt_s = 0;
+  double rest_density_kg_m3 = 0;
+  double time_s = 0;  // simulated time at the start of the captured step
+
+  sph::StepPairs pairs() const { return {neighbors, kernels, boundary_mass_kg}; }
+};
+
+// Runs the case until the first step that starts at or after `time_s` and captures that step's
+// density-solve inputs (time_s = 0: the first step).
+CapturedDensitySolve capture_density_solve(const sim::CaseSettings& settings, double time_s);
+
+}  // namespace gsph::validation

@@ -1,0 +1,3 @@
+gsph_add_test(implicit_pressure_test LABEL validation
+  SOURCES implicit_pressure_test.cpp
+  LIBS gsph_cases gsph_reference gsph_sim)

@@ -1,0 +1,15 @@
+// Pins the SuiteSparse implicit-pressure reference (issue 7): the implicit_pressure case (operator
+// identities, DFSPH vs direct pressure on a hydrostatic tank and a dam-break frame) and the
+// hydrostatic case run with solver.pressure = "direct".
+#include <gtest/gtest.h>
+
+#include "validation/cases/expect_case.h"
+#include "validation/cases/implicit_pressure.h"
+
+namespace gsph::validation {
+namespace {
+
+TEST(ImplicitPressure, AllMetricsPass) { expect_all_metrics_pass(run_implicit_pressure({build_report_dir()})); }
+
+}  // namespace
+}  // namespace gsph::validation
