@@ -14,10 +14,14 @@ std::string bound(double x) {
 }
 }  // namespace
 
+std::string Range::interval() const {
+  if (std::isinf(min) && std::isinf(max)) return "any";
+  return std::string(min_open ? "(" : "[") + bound(min) + ", " + bound(max) + (max_open ? ")" : "]");
+}
+
 std::string Range::describe() const {
   if (std::isinf(min) && std::isinf(max)) return "a number";
-  return "a number in " + std::string(min_open ? "(" : "[") + bound(min) + ", " + bound(max) +
-         (max_open ? ")" : "]");
+  return "a number in " + interval();
 }
 
 }  // namespace gsph

@@ -34,6 +34,8 @@ struct Range {
   }
   // "a number in (0, 100]"
   std::string describe() const;
+  // "(0, 100]", or "any" for the whole real line
+  std::string interval() const;
 };
 
 }  // namespace gsph

@@ -126,4 +126,16 @@ void apply_override(nlohmann::json& root, const std::string& assignment) {
   }
 }
 
+std::string describe_as_markdown(const std::vector<FieldDescriber::Row>& rows) {
+  std::string out = "| key | type | default | accepted | unit / meaning |\n|---|---|---|---|---|\n";
+  auto cell = [](std::string text) {
+    for (std::size_t at = 0; (at = text.find('|', at)) != std::string::npos; at += 2) text.replace(at, 1, "\\|");
+    return text;
+  };
+  for (const auto& r : rows)
+    out += "| `" + r.key + "` | " + r.kind + " | `" + cell(r.default_value) + "` | " + cell(r.accepted) +
+           " | " + cell(r.unit) + " |\n";
+  return out;
+}
+
 }  // namespace gsph::io

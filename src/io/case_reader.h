@@ -91,6 +91,75 @@ class JsonFieldWriter {
   nlohmann::json json_ = nlohmann::json::object();
 };
 
+// Lists every key of a settings struct with its type, default, accepted values and unit: the
+// case-file reference (`gsph info --case-reference`).
+class FieldDescriber {
+ public:
+  struct Row {
+    std::string key;       // dotted path; list items as key[].sub
+    std::string kind;      // number, integer, boolean, string, vec3, choice, list
+    std::string default_value;
+    std::string accepted;  // range or choices
+    std::string unit;      // unit and/or meaning
+  };
+
+  explicit FieldDescriber(std::string prefix = "") : prefix_(std::move(prefix)) {}
+
+  void number(const char* key, double& value, Range range, const char* unit) {
+    add(key, "number", nlohmann::json(value).dump(), range.interval(), unit);
+  }
+  void integer(const char* key, int& value, Range range, const char* unit) {
+    add(key, "integer", std::to_string(value), range.interval(), unit);
+  }
+  void boolean(const char* key, bool& value, const char* doc) {
+    add(key, "boolean", value ? "true" : "false", "true, false", doc);
+  }
+  void text(const char* key, std::string& value, const char* doc) {
+    add(key, "string", nlohmann::json(value).dump(), "", doc);
+  }
+  void vec3(const char* key, Vec3& value, Range range, const char* unit) {
+    add(key, "vec3", nlohmann::json({value.x(), value.y(), value.z()}).dump(),
+        "each " + range.interval(), unit);
+  }
+  template <class E>
+  void choice(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> choices,
+              const char* doc) {
+    std::string names, current;
+    for (const auto& [name, option] : choices) {
+      names += (names.empty() ? "" : ", ") + std::string(name);
+      if (option == value) current = name;
+    }
+    add(key, "choice", current, names, doc);
+  }
+  template <class S>
+  void section(const char* key, S& settings) {
+    FieldDescriber sub(path(key));
+    visit_fields(sub, settings);
+    rows_.insert(rows_.end(), sub.rows_.begin(), sub.rows_.end());
+  }
+  template <class S>
+  void list(const char* key, std::vector<S>& items) {
+    add(key, "list", std::to_string(items.size()) + " item(s)", "array of objects:", "");
+    S item{};
+    FieldDescriber sub(path(key) + "[]");
+    visit_fields(sub, item);
+    rows_.insert(rows_.end(), sub.rows_.begin(), sub.rows_.end());
+  }
+  const std::vector<Row>& rows() const { return rows_; }
+
+ private:
+  std::string path(const char* key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+  void add(const char* key, std::string kind, std::string def, std::string accepted, const char* unit) {
+    rows_.push_back({path(key), std::move(kind), std::move(def), std::move(accepted), unit});
+  }
+
+  std::string prefix_;
+  std::vector<Row> rows_;
+};
+
+// The rows as a Markdown table (key, type, default, accepted, unit / meaning).
+std::string describe_as_markdown(const std::vector<FieldDescriber::Row>& rows);
+
 // Reads `settings` from `object` (keys absent keep their defaults).
 template <class S>
 void read_settings(const nlohmann::json& object, const std::string& file, const std::string& path,

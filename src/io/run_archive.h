@@ -50,6 +50,12 @@ class RunArchive {
   void add_frame(double time_s, long step, const ParticleSet& fluid, const Table& stats,
                  const std::map<long, Table>& convergence, const Checkpoint& checkpoint);
 
+  // Rewrites run.h5 with a newer checkpoint and statistics but no new frame (an interrupted run).
+  void update(const Table& stats, const std::map<long, Table>& convergence,
+              const Checkpoint& checkpoint) const {
+    write_master(stats, convergence, checkpoint);
+  }
+
   const std::string& path() const { return path_; }
   int frame_count() const { return static_cast<int>(frame_times_.size()); }
   const ArchiveProvenance& provenance() const { return provenance_; }

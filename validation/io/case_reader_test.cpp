@@ -129,3 +129,26 @@ TEST(CaseReader, OverrideOfUnknownKeyFailsOnRead) {
 
 }  // namespace
 }  // namespace gsph::io
+
+namespace gsph::io {
+namespace {
+
+TEST(CaseReader, DescriberListsEveryKeyWithDefaultAndRange) {
+  Outer o;
+  FieldDescriber describer;
+  visit_fields(describer, o);
+  std::vector<std::string> keys;
+  for (const auto& row : describer.rows()) keys.push_back(row.key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"description", "enabled", "flavour",
+                                            "solver.max_density_error_percent",
+                                            "solver.max_iterations", "boxes", "boxes[].min_m"}));
+  const auto& tolerance = describer.rows()[3];
+  EXPECT_EQ(tolerance.default_value, "0.01");
+  EXPECT_EQ(tolerance.accepted, "(0, 100]");
+  EXPECT_EQ(describer.rows()[2].accepted, "plain, fancy");
+  EXPECT_NE(describe_as_markdown(describer.rows()).find("| `solver.max_iterations` | integer | `100` | [1, 10000] |"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace gsph::io
