@@ -9,6 +9,7 @@
 #include <numeric>
 
 #include "core/errors.h"
+#include "gaussian/sh_rotation.h"
 #include "gaussian/spherical_harmonics.h"
 #include "render/projection.h"
 
@@ -156,12 +157,16 @@ std::vector<Eigen::Vector3f> view_dependent_colors(const ParticleSet& particles,
   GSPH_CHECK(particles.sh_coefficients.size() == n * stride,
              "sh_coefficients must hold [n][(sh_degree+1)^2][3] floats");
   const Vec3 eye = camera.position_m();
+  // Degree 0 has no direction to turn; the SVD per Gaussian is paid only when there are lobes.
+  const bool rotate_with_flow = degree > 0 && particles.deformation.size() == n && n > 0;
   std::vector<Eigen::Vector3f> colors(n);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(n); ++i) {
-    const Eigen::Vector3f direction = (particles.position_m[i] - eye).normalized().cast<float>();
+    const Vec3 direction = (particles.position_m[i] - eye).normalized();
+    const float* coeffs = particles.sh_coefficients.data() + i * stride;
     const Eigen::Vector3f raw =
-        gaussian::sh_to_color(degree, particles.sh_coefficients.data() + i * stride, direction);
+        rotate_with_flow ? gaussian::sh_to_color_with_flow(degree, coeffs, particles.deformation[i], direction)
+                         : gaussian::sh_to_color(degree, coeffs, Eigen::Vector3f(direction.cast<float>()));
     colors[i] = correct_color(raw, correction);
   }
   return colors;

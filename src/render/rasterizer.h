@@ -21,6 +21,8 @@ struct RasterizeSettings {
 
 // Per-Gaussian colour as the rasteriser uses it: SH of particles.sh_degree evaluated in the
 // direction from the camera centre to the Gaussian (+0.5, clamped at 0), then colour correction.
+// When the particles carry their accumulated deformation F (particles.deformation non-empty), the
+// SH turn with the flow: evaluated along R^T d, R the rotation of F (gaussian/sh_rotation.h).
 // [n] entries; used only where the Gaussian is visible, but computed for all.
 std::vector<Eigen::Vector3f> view_dependent_colors(const ParticleSet& particles, const Camera& camera,
                                                    const ColorCorrectionSettings& correction);

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "render/projection.h"
@@ -209,6 +210,25 @@ TEST(Rasterizer, BackgroundShowsWhereNothingIs) {
   scene.position_m[0] = Vec3(0, 0, 0.21);
   const Image image = rasterize(scene, camera, settings);
   EXPECT_GT(image.alpha[15 * 40 + 20], 0.9f * 0.9f);
+}
+
+TEST(Rasterizer, ShLobesTurnWithTheAccumulatedDeformation) {
+  // A degree-1 lobe along +x (basis k=3 is -C1 x) seen along +y: without deformation the view
+  // misses the lobe (colour = DC), with F = 90 deg about z (x -> y) it looks straight into it.
+  // Both against sh_to_color along the expected rest-frame direction; float rounding 1e-6.
+  ParticleSet scene;
+  scene.sh_degree = 1;
+  scene.resize(0);
+  test::add_gaussian(scene, Vec3(0, 0, 0), 0.01 * Mat3::Identity(), 0.8, Eigen::Vector3f(0.5f, 0.5f, 0.5f));
+  scene.sh_coefficients[3 * 3 + 0] = -1.0f;  // red grows along +x
+  const Camera camera = look_at_camera(Vec3(0, -3, 0), Vec3::Zero(), Vec3(0, 0, 1), 0.8, 32, 32);
+  const float* coeffs = scene.sh_coefficients.data();
+  const Eigen::Vector3f unrotated = view_dependent_colors(scene, camera, {})[0];
+  EXPECT_LT((unrotated - gaussian::sh_to_color(1, coeffs, Vec3(0, 1, 0))).cwiseAbs().maxCoeff(), 1e-6f);
+  scene.deformation = {Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()).toRotationMatrix()};
+  const Eigen::Vector3f rotated = view_dependent_colors(scene, camera, {})[0];
+  EXPECT_LT((rotated - gaussian::sh_to_color(1, coeffs, Vec3(1, 0, 0))).cwiseAbs().maxCoeff(), 1e-6f);
+  EXPECT_GT(rotated.x(), unrotated.x() + 0.4f);  // C1 = 0.49: the lobe adds about half a unit of red
 }
 
 TEST(Rasterizer, ColourCorrectionIsAppliedToTheSplatColour) {
