@@ -4,6 +4,7 @@
 
 #include "app/run_command.h"
 #include "app/render_command.h"
+#include "app/fill_command.h"
 #include "app/info_command.h"
 #include "app/validate_command.h"
 
@@ -13,6 +14,7 @@ namespace {
 struct CommandState {
   ValidateOptions validate;
   InfoOptions info;
+  FillCommandOptions fill;
   RenderCommandOptions render;
   RunCommandOptions run;
 };
@@ -30,6 +32,7 @@ void register_commands(CLI::App& cli) {
   run->add_option("--set", s.run.overrides, "override a case value: key.path=value (repeatable)");
   run->add_flag("--quiet", s.run.quiet, "no progress line");
   add_render_command(cli, s.render);
+  add_fill_command(cli, s.fill);
   CLI::App* validate = cli.add_subcommand("validate", "run validation cases; exit 1 if any fails");
   validate->add_option("names", s.validate.names, "case names (default: all)");
   validate->add_flag("--json", s.validate.json, "one JSON object per case");
@@ -42,6 +45,7 @@ int run_selected(CLI::App& cli) {
   CommandState& s = state();
   if (cli.got_subcommand("run")) return run_run(s.run);
   if (cli.got_subcommand("render")) return run_render(s.render);
+  if (cli.got_subcommand("fill")) return run_fill(s.fill);
   if (cli.got_subcommand("validate")) return run_validate(s.validate);
   if (cli.got_subcommand("info")) return run_info(s.info);
   return 2;

@@ -11,5 +11,6 @@ add_library(gsph_gaussian
   solid_interior.cpp
   surface_subsampling.cpp
   filling.cpp
+  initial_relaxation.cpp
 )
 target_link_libraries(gsph_gaussian PUBLIC gsph_core gsph_sph PRIVATE nanoflann::nanoflann)

@@ -128,6 +128,7 @@ ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settin
       out.opacity[i] = surface.opacity[source[s]];
       std::copy_n(surface.sh_coefficients.begin() + source[s] * block, block,
                   out.sh_coefficients.begin() + i * block);
+      if (!surface.deformation.empty()) out.deformation[i] = surface.deformation[source[s]];
       out.id[i] = next_id + Index(s);
       out.seeded[i] = 1;
     }

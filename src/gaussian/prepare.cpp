@@ -56,8 +56,13 @@ ParticleSet prepare_scene(const ParticleSet& scene, const PrepareSettings& setti
     out.position_m[i] = r.scale * out.position_m[i] + r.translation_m;
     const Mat3 sigma = r.scale * r.scale * r.rotation * out.covariance_m2[i] * r.rotation.transpose();
     out.covariance_m2[i] = 0.5 * (sigma + sigma.transpose());  // keep it exactly symmetric
-    if (!out.deformation.empty())
-      out.deformation[i] = r.rotation * out.deformation[i] * r.rotation.transpose();
+  }
+  // View-dependent SH (degree >= 1) were trained in the unturned frame: starting the accumulated
+  // deformation at F = R makes the renderer evaluate them along R^T d (gaussian/sh_rotation.h).
+  const bool turned = !r.rotation.isIdentity(0.0);
+  if (turned && (out.sh_degree >= 1 || !out.deformation.empty())) {
+    if (out.deformation.empty()) out.deformation.assign(out.size(), Mat3::Identity());
+    for (Mat3& f : out.deformation) f = r.rotation * f;
   }
   if (report != nullptr) *report = r;
   return out;

@@ -35,8 +35,9 @@ struct PrepareReport {
   Vec3 translation_m = Vec3::Zero();
 };
 
-// The culled, turned and normalised scene (fields other than position and covariance copied;
-// the rotation does not turn SH lobes of degree >= 1: they keep their trained world frame).
+// The culled, turned and normalised scene (fields other than position and covariance copied).
+// A rotation of a scene with SH degree >= 1 (or with a deformation) sets deformation F = R F, so
+// that the view-dependent colour turns with the scene.
 // InputError if the rotation axis is zero while an angle is set, or if nothing is left after the
 // opacity cut, or the scene is a single point and cannot be normalised.
 ParticleSet prepare_scene(const ParticleSet& scene, const PrepareSettings& settings,

@@ -1,0 +1,59 @@
+#include "app/fill_command.h"
+
+#include <cstdio>
+
+#include "io/case_reader.h"
+#include "io/ply_convert.h"
+#include "io/ply_reader.h"
+
+namespace gsph::app {
+
+CLI::App* add_fill_command(CLI::App& cli, FillCommandOptions& o) {
+  CLI::App* command =
+      cli.add_subcommand("fill", "prepare and fill a 3DGS scene; write the SPH-ready set as .ply");
+  command->add_option("input", o.input_ply, "3DGS .ply file")->required();
+  command->add_option("-o,--output", o.output_ply, "output .ply (surface kept + seeds)")->required();
+  command->add_option("--set", o.overrides,
+                      "override a setting: key.path=value, e.g. filling.mode=paper, "
+                      "particle_radius_m=0.01, prepare.rotation_angle_deg=90 (repeatable)");
+  return command;
+}
+
+int run_fill(const FillCommandOptions& options) {
+  FillCommandSettings settings;
+  if (!options.overrides.empty()) {
+    nlohmann::json json = io::write_settings(settings);
+    for (const std::string& assignment : options.overrides) io::apply_override(json, assignment);
+    io::read_settings(json, "--set", "", settings);
+  }
+  const io::PlyReadResult ply = io::read_ply(options.input_ply);
+  gaussian::PrepareReport prepared;
+  const ParticleSet scene =
+      gaussian::prepare_scene(io::to_particle_set(ply.cloud), settings.prepare, &prepared);
+  gaussian::FillReport filled;
+  ParticleSet out =
+      gaussian::fill_scene(scene, settings.filling, settings.particle_radius_m, &filled);
+  std::fprintf(stderr,
+               "%s: %zu Gaussians, %zu below opacity %.3g dropped, scale %.6g; filling %s: "
+               "%zu surface kept, %zu seeded (r = %.4g m)\n",
+               options.input_ply.c_str(), prepared.input_count, prepared.dropped_low_opacity,
+               settings.prepare.min_opacity, prepared.scale,
+               gaussian::fill_mode_name(settings.filling.mode), filled.surface_kept,
+               filled.seeded, settings.particle_radius_m);
+  if (settings.relaxation.enabled) {
+    gaussian::RelaxationFluid fluid;
+    fluid.particle_radius_m = settings.particle_radius_m;
+    const gaussian::RelaxationReport relaxed =
+        gaussian::relax_particles(out, settings.relaxation, fluid);
+    std::fprintf(stderr,
+                 "relaxation: %d steps, mean compression %.4g %% -> %.4g %%, max displacement "
+                 "%.4g m\n",
+                 relaxed.steps, relaxed.initial_compression_percent,
+                 relaxed.final_compression_percent, relaxed.max_displacement_m);
+  }
+  io::write_particles_ply(options.output_ply, out);
+  std::fprintf(stderr, "wrote %zu Gaussians to %s\n", out.size(), options.output_ply.c_str());
+  return 0;
+}
+
+}  // namespace gsph::app

@@ -1,0 +1,76 @@
+#include "gaussian/initial_relaxation.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sph/advect.h"
+#include "sph/density_and_factor.h"
+#include "sph/density_solve.h"
+#include "sph/neighborhood.h"
+#include "sph/pair_kernels.h"
+
+namespace gsph::gaussian {
+
+namespace {
+
+// Mean over particles of the compressive part of rho / rho0 - 1, in percent (fixed order).
+double mean_compression_percent(const ParticleSet& particles, double rho0) {
+  if (particles.size() == 0) return 0;
+  double sum = 0;
+  for (double rho : particles.density_kg_m3) sum += std::max(rho / rho0 - 1.0, 0.0);
+  return 100.0 * sum / double(particles.size());
+}
+
+}  // namespace
+
+RelaxationReport relax_particles(ParticleSet& particles, const RelaxationSettings& settings,
+                                 const RelaxationFluid& fluid) {
+  RelaxationReport report;
+  const double r = fluid.particle_radius_m;
+  const double rho0 = fluid.rest_density_kg_m3;
+  const sph::Kernel kernel(fluid.kernel, fluid.support_radius_factor * r);
+  const double mass = rho0 * std::pow(2 * r, 3);  // design.md: m = rho0 (2r)^3
+  std::fill(particles.mass_kg.begin(), particles.mass_kg.end(), mass);
+  std::fill(particles.velocity_m_s.begin(), particles.velocity_m_s.end(), Vec3::Zero());
+  std::fill(particles.kappa_density.begin(), particles.kappa_density.end(), 0.0);
+  const std::vector<Vec3> start = particles.position_m;
+
+  sph::Neighborhood neighbors;
+  sph::PairKernels kernels;
+  std::vector<double> factor;
+  sph::SolveScratch scratch;
+  sph::DensitySolveSettings solve;  // the project's defaults, with the relaxation's target
+  solve.max_density_error_percent = settings.target_compression_percent;
+  const std::vector<Vec3> no_boundary;
+  auto compute_densities = [&] {
+    sph::update_neighbors(neighbors, particles.position_m, nullptr, no_boundary,
+                          kernel.support_radius_m());
+    sph::compute_pair_kernels(kernels, kernel, particles.position_m, no_boundary, neighbors);
+    sph::compute_density_and_factor(particles, sph::StepPairs{neighbors, kernels, {}}, kernel,
+                                    factor);  // BK17 Eq. 11
+  };
+  compute_densities();
+  report.initial_compression_percent = mean_compression_percent(particles, rho0);
+  double compression = report.initial_compression_percent;
+  while (report.steps < settings.max_steps && compression > settings.target_compression_percent) {
+    // Gravity off and no other force: the density solve alone sets the velocities (BK17 Alg. 3).
+    const sph::SolveReport solved =
+        sph::solve_density(particles, sph::StepPairs{neighbors, kernels, {}}, factor,
+                           settings.dt_s, rho0, solve, scratch);
+    report.total_density_iterations += solved.iterations;
+    sph::advect_positions(particles, settings.dt_s);
+    for (Vec3& v : particles.velocity_m_s) v *= 1.0 - settings.velocity_damping;
+    ++report.steps;
+    compute_densities();
+    compression = mean_compression_percent(particles, rho0);
+  }
+  report.final_compression_percent = compression;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    report.max_displacement_m =
+        std::max(report.max_displacement_m, (particles.position_m[i] - start[i]).norm());
+  std::fill(particles.kappa_density.begin(), particles.kappa_density.end(), 0.0);
+  std::fill(particles.pressure_pa.begin(), particles.pressure_pa.end(), 0.0);
+  return report;
+}
+
+}  // namespace gsph::gaussian
