@@ -1,5 +1,7 @@
 #include "sim/simulation.h"
 
+#include "core/errors.h"
+
 #include "sim/covariance_hook.h"
 #include "sim/initial_state.h"
 #include "reference/direct_density_solve.h"
@@ -46,14 +48,10 @@ const StepStats& Simulation::step() {
   StepStats stats;
   stats.step = step_ + 1;
 
-  sph::update_neighbors(neighbors_, fluid_.position_m, boundary_.size() > 0 ? &boundary_.grid : nullptr,
-                        boundary_.position_m, kernel_.support_radius_m());
-  sph::compute_pair_kernels(pairs_, kernel_, fluid_.position_m, boundary_.position_m, neighbors_);
+  // BK17 Algorithm 1: neighbours, densities and factors of the current positions exist already
+  // (computed at the end of the previous step, or here for the first step / after a restore).
+  if (!geometry_valid_) refresh_geometry();
   const sph::StepPairs pairs{neighbors_, pairs_, boundary_.mass_kg};
-  sph::compute_density_and_factor(fluid_, pairs, kernel_, factor_);  // BK17 Eq. 11
-  // The divergence solve closes the previous step (BK17 Algorithm 1, lines 7-9): it uses that dt.
-  stats.divergence = sph::solve_divergence(fluid_, pairs, factor_, previous_dt_s_, rho0,
-                                           settings_.solver.divergence, scratch_);
   sph::compute_non_pressure_accelerations(fluid_, pairs, settings_.gravity_m_s2,
                                           fluid.kinematic_viscosity_m2_s, kernel_.support_radius_m(),
                                           accel_);
@@ -71,6 +69,12 @@ const StepStats& Simulation::step() {
   const BoundarySettings& b = settings_.boundary;
   if (b.model == BoundaryModel::aabb)
     sph::apply_aabb_boundary(fluid_, b.box_min_m, b.box_max_m, r, b.aabb);
+  // New positions: neighbours, densities, factors (BK17 Algorithm 1, lines 9-11), then the
+  // divergence-free solve gives the step's final velocities (line 12).
+  refresh_geometry();
+  stats.divergence = sph::solve_divergence(fluid_, pairs, factor_, dt, rho0,
+                                           settings_.solver.divergence, scratch_);
+  sph::pressure_of_step(fluid_);
 
   ++step_;
   time_s_ += dt;
@@ -92,6 +96,26 @@ const StepStats& Simulation::step() {
   const PostStepContext context{fluid_, neighbors_, pairs_, kernel_, dt, step_, time_s_};
   for (const PostStepHook& hook : post_step_hooks) hook(context);
   return last_;
+}
+
+void Simulation::refresh_geometry() {
+  sph::update_neighbors(neighbors_, fluid_.position_m, boundary_.size() > 0 ? &boundary_.grid : nullptr,
+                        boundary_.position_m, kernel_.support_radius_m());
+  sph::compute_pair_kernels(pairs_, kernel_, fluid_.position_m, boundary_.position_m, neighbors_);
+  const sph::StepPairs pairs{neighbors_, pairs_, boundary_.mass_kg};
+  sph::compute_density_and_factor(fluid_, pairs, kernel_, factor_);  // BK17 Eq. 11
+  geometry_valid_ = true;
+}
+
+void Simulation::restore_state(SimulationState state) {
+  GSPH_CHECK(state.fluid.size() == fluid_.size() || fluid_.size() == 0,
+             "a checkpoint of this case has as many particles as the case creates");
+  fluid_ = std::move(state.fluid);
+  time_s_ = state.time_s;
+  previous_dt_s_ = state.previous_dt_s;
+  step_ = state.step;
+  guard_ = state.guard;
+  geometry_valid_ = false;  // lists and densities follow from the restored positions
 }
 
 }  // namespace gsph::sim

@@ -17,11 +17,11 @@
 
 namespace gsph::sim {
 
-// What a post-step hook sees: the fluid after advection (mutable: a hook may update Gaussian
-// fields) and the step's neighbour lists and kernel gradients. The lists and gradients belong to the
-// positions at the START of the step (before advection) and the densities too; the velocities are
-// the new ones v(t + dt) that moved the particles: exactly the inputs of the implicit covariance
-// update Sigma(t+dt) = (I - dt grad v)^-1 Sigma (I - dt grad v)^-T with grad v from these pairs.
+// What a post-step hook sees: the fluid at the end of the step (mutable: a hook may update
+// Gaussian fields), with the neighbour lists, kernel gradients and densities of the NEW positions
+// x(t + dt) and the final, divergence-free velocities v(t + dt) (BK17 Algorithm 1 ends with the
+// divergence solve): the inputs of the implicit covariance update
+// Sigma(t+dt) = (I - dt grad v)^-1 Sigma (I - dt grad v)^-T with grad v from these pairs.
 struct PostStepContext {
   ParticleSet& fluid;
   const sph::Neighborhood& neighbors;
@@ -46,6 +46,15 @@ struct DensitySolveContext {
 
 using PreDensitySolveHook = std::function<void(const DensitySolveContext&)>;
 
+// Everything a step depends on besides the case: restoring it continues a run bitwise identically.
+struct SimulationState {
+  ParticleSet fluid;
+  double time_s = 0;
+  double previous_dt_s = 0;
+  long step = 0;
+  GuardState guard;
+};
+
 class Simulation {
  public:
   // Fluid from the case's fluid blocks.
@@ -53,8 +62,9 @@ class Simulation {
   // Fluid given (e.g. the Gaussians of a scene): masses are set to rho0 (2r)^3, densities to rho0.
   Simulation(const CaseSettings& settings, ParticleSet fluid);
 
-  // One step: neighbours, densities and factors, divergence solve, non-pressure forces, time step,
-  // velocity prediction, density solve, advection, boundary, guard, hooks. Throws DivergenceError.
+  // One step (BK17 Algorithm 1): non-pressure forces, time step, velocity prediction, density solve,
+  // advection, boundary, neighbours + densities + factors at the new positions, divergence solve,
+  // guard, hooks. Throws DivergenceError.
   const StepStats& step();
 
   const CaseSettings& settings() const { return settings_; }
@@ -68,6 +78,10 @@ class Simulation {
   double time_s() const { return time_s_; }
   long step_count() const { return step_; }
   const StepStats& last_step() const { return last_; }
+
+  SimulationState save_state() const { return {fluid_, time_s_, previous_dt_s_, step_, guard_}; }
+  // The fluid must come from save_state() of a simulation of the same case.
+  void restore_state(SimulationState state);
   // The DFSPH factors of the last step ([n], factor_i = alpha_i / rho_i, see density_and_factor.h).
   const std::vector<double>& factors() const { return factor_; }
   const sph::Neighborhood& neighbors() const { return neighbors_; }
@@ -79,6 +93,8 @@ class Simulation {
 
  private:
   void set_up_boundary();
+  // Neighbour lists, pair kernels, densities and factors of the current positions.
+  void refresh_geometry();
 
   CaseSettings settings_;
   sph::Kernel kernel_;
@@ -95,6 +111,7 @@ class Simulation {
   double time_s_ = 0;
   double previous_dt_s_ = 0;
   long step_ = 0;
+  bool geometry_valid_ = false;
 };
 
 }  // namespace gsph::sim

@@ -8,7 +8,7 @@ struct StepStats {
   long step = 0;        // 1 for the first step
   double time_s = 0;    // simulated time at the end of the step
   double dt_s = 0;
-  sph::SolveReport divergence;  // the divergence solve ran with the previous step's dt
+  sph::SolveReport divergence;  // at the end of the step, new positions (BK17 Algorithm 1)
   sph::SolveReport density;
   double max_speed_m_s = 0;     // after the step
   double cfl_number = 0;        // max_speed * dt / (2r)

@@ -68,12 +68,18 @@ SolveReport solve_density(ParticleSet& particles, const StepPairs& pairs,
     ++report.iterations;
     report.history_percent.push_back(error);
   }
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    particles.pressure_pa[i] = total[i] * particles.density_kg_m3[i] * particles.density_kg_m3[i];
   report.final_error_percent = error;
   report.converged = error <= tolerance;
   return report;
+}
+
+void pressure_of_step(ParticleSet& particles) {
+  const std::size_t n = particles.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rho = particles.density_kg_m3[i];
+    particles.pressure_pa[i] = rho * rho * (particles.kappa_density[i] + particles.kappa_divergence[i]);
+  }
 }
 
 }  // namespace gsph::sph

@@ -38,10 +38,15 @@ void visit_fields(V& v, DensitySolveSettings& s) {
 }
 
 // Reads x, v (the predicted v*), m, rho, factor and particles.kappa_density (last step's stiffness
-// sum q = p / rho^2); writes v, kappa_density and pressure_pa = rho^2 * sum q >= 0. Only
-// compression counts (rho* < rho0 at a free surface is no error), so every q_i >= 0.
+// sum q = p / rho^2); writes v and kappa_density >= 0. Only compression counts (rho* < rho0 at a
+// free surface is no error). The pressure of the step is rho^2 (kappa_density + kappa_divergence):
+// both solves apply the same pairwise form with the same dt (see pressure_of_step).
 SolveReport solve_density(ParticleSet& particles, const StepPairs& pairs,
                           std::span<const double> factor, double dt_s, double rest_density_kg_m3,
                           const DensitySolveSettings& settings, SolveScratch& scratch);
+
+// p_i = rho_i^2 (kappa_density_i + kappa_divergence_i): the pressure whose pairwise force both solves
+// applied in this step (in a resting fluid the divergence solve carries part of the weight).
+void pressure_of_step(ParticleSet& particles);
 
 }  // namespace gsph::sph

@@ -3,6 +3,12 @@ add_library(gsph_cases
   case_result.cpp
   registry.cpp
   kernel_moments.cpp
+  case_files.cpp
+  hydrostatic.cpp
+  dam_break.cpp
+  free_fall.cpp
+  momentum.cpp
+  convergence.cpp
   density_solve_capture.cpp
   implicit_pressure.cpp
   filling_shapes.cpp
@@ -17,3 +23,6 @@ target_include_directories(gsph_cases PUBLIC ${GSPH_SOURCE_DIR})
 target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian gsph_sim)
 # The shipped scenes, for the cases that run on the real donut scene.
 target_compile_definitions(gsph_cases PRIVATE GSPH_SCENES_DIR="${GSPH_SOURCE_DIR}/cases/scenes")
+# The shipped case files (cases/*.json) that the fluid validation cases run.
+target_compile_definitions(gsph_cases PRIVATE GSPH_CASES_DIR="${GSPH_SOURCE_DIR}/cases"
+                           GSPH_VALIDATION_DATA_DIR="${GSPH_SOURCE_DIR}/validation/data")

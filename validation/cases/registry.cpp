@@ -5,13 +5,26 @@
 #include "validation/cases/covariance_stretch.h"
 #include "validation/cases/filling_solid.h"
 #include "validation/cases/implicit_pressure.h"
+#include "validation/cases/convergence.h"
+#include "validation/cases/dam_break.h"
+#include "validation/cases/free_fall.h"
+#include "validation/cases/hydrostatic.h"
 #include "validation/cases/kernel_moments.h"
+#include "validation/cases/momentum.h"
 
 namespace gsph::validation {
 
 const std::vector<CaseEntry>& all_cases() {
   static const std::vector<CaseEntry> cases = {
       {"kernel_moments", "continuum and lattice moments of the SPH kernels", run_kernel_moments},
+      {"hydrostatic", "water column at rest: pressure, volume, decay to rest", run_hydrostatic},
+      {"dam_break", "Martin & Moyce 1952 column collapse: front and residual height",
+       run_dam_break},
+      {"free_fall", "unconfined block under gravity: centre of mass, relative motion",
+       run_free_fall},
+      {"momentum", "random velocities, no gravity: linear momentum per step", run_momentum},
+      {"convergence", "per-iteration errors of both solves at step 120 (paper Fig. 4)",
+       run_convergence},
       {"implicit_pressure", "DFSPH density solve vs the assembled system solved by SuiteSparse",
        run_implicit_pressure},
       {"filling_solid", "internal filling of test shapes and the donut scene", run_filling_solid},

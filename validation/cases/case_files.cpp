@@ -1,0 +1,21 @@
+#include "validation/cases/case_files.h"
+
+namespace gsph::validation {
+
+std::string case_file_path(const std::string& name) {
+  return std::string(GSPH_CASES_DIR) + "/" + name + ".json";
+}
+
+sim::CaseSettings load_shipped_case(const std::string& name,
+                                    const std::vector<std::string>& overrides) {
+  return sim::load_case(case_file_path(name), overrides);
+}
+
+double kinetic_energy_j(const ParticleSet& particles) {
+  double sum = 0;
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    sum += 0.5 * particles.mass_kg[i] * particles.velocity_m_s[i].squaredNorm();
+  return sum;
+}
+
+}  // namespace gsph::validation

@@ -1,0 +1,21 @@
+// Where the validation cases find the shipped case files (cases/*.json) and how they load one with
+// overrides, so that `gsph run cases/X.json` and `gsph validate X` run the same setup.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "sim/case_settings.h"
+
+namespace gsph::validation {
+
+// cases/<name>.json in the source tree.
+std::string case_file_path(const std::string& name);
+
+// load_case(case_file_path(name), overrides).
+sim::CaseSettings load_shipped_case(const std::string& name,
+                                    const std::vector<std::string>& overrides = {});
+
+// The kinetic energy sum 1/2 m v^2 in index order (J).
+double kinetic_energy_j(const ParticleSet& particles);
+
+}  // namespace gsph::validation

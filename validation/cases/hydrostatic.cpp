@@ -1,0 +1,99 @@
+#include "validation/cases/hydrostatic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "io/atomic_file.h"
+#include "sim/simulation.h"
+#include "validation/cases/case_files.h"
+
+namespace gsph::validation {
+
+HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides,
+                                       const std::string& plot_csv_path) {
+  const sim::CaseSettings settings = load_shipped_case("hydrostatic", overrides);
+  sim::Simulation simulation(settings);
+  const double g = settings.gravity_m_s2.norm();
+  const double rho0 = settings.fluid.rest_density_kg_m3;
+  const double r = settings.fluid.particle_radius_m;
+  const double h = sim::support_radius_m(settings.fluid);
+  const double initial_height = settings.fluid_blocks.at(0).max_m.z() - settings.fluid_blocks.at(0).min_m.z();
+  const double end = settings.time.end_time_s;
+  std::vector<double> kinetic_energy, times;
+  while (simulation.time_s() < end * (1 - 1e-12)) {
+    simulation.step();
+    kinetic_energy.push_back(kinetic_energy_j(simulation.fluid()));
+    times.push_back(simulation.time_s());
+  }
+  const ParticleSet& fluid = simulation.fluid();
+  HydrostaticMetrics m;
+  // Settled surface: the mean height of the top layer (particles within r of the highest) plus r,
+  // the same convention that makes the initial lattice's surface the block top.
+  double top = -1e300;
+  for (const Vec3& x : fluid.position_m) top = std::max(top, x.z());
+  double sum = 0;
+  int count = 0;
+  for (const Vec3& x : fluid.position_m)
+    if (x.z() > top - r) {
+      sum += x.z();
+      ++count;
+    }
+  m.settled_height_m = sum / count + r;
+  m.height_change_percent = 100 * std::abs(m.settled_height_m - initial_height) / initial_height;
+  const Vec3 lo = settings.boundary.box_min_m, hi = settings.boundary.box_max_m;
+  double error2 = 0, exact2 = 0;
+  std::string csv = "z_m,p_pa,p_exact_pa\n";
+  char line[128];
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    const Vec3& x = fluid.position_m[i];
+    const bool interior = x.x() > lo.x() + h && x.x() < hi.x() - h && x.y() > lo.y() + h &&
+                          x.y() < hi.y() - h && x.z() > lo.z() + h && x.z() < m.settled_height_m - h;
+    if (!interior) continue;
+    const double exact = rho0 * g * (m.settled_height_m - x.z());
+    error2 += (fluid.pressure_pa[i] - exact) * (fluid.pressure_pa[i] - exact);
+    exact2 += exact * exact;
+    ++m.interior_particles;
+    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g\n", x.z(), fluid.pressure_pa[i], exact);
+    csv += line;
+  }
+  m.pressure_l2_error_percent = exact2 > 0 ? 100 * std::sqrt(error2 / exact2) : 1e300;
+  m.final_density_error_percent = simulation.last_step().density.final_error_percent;
+  const std::size_t quarter = std::max<std::size_t>(1, kinetic_energy.size() / 4);
+  double early = 0, late = 0;
+  for (std::size_t k = 0; k < quarter; ++k) {
+    early += kinetic_energy[k];
+    late += kinetic_energy[kinetic_energy.size() - 1 - k];
+  }
+  m.late_to_early_kinetic_energy = early > 0 ? late / early : 0;
+  m.final_max_speed_m_s = simulation.last_step().max_speed_m_s;
+  m.speed_limit_m_s = 1e-3 * std::sqrt(g * initial_height);
+  if (!plot_csv_path.empty()) io::write_file_atomically(plot_csv_path, csv);
+  return m;
+}
+
+CaseResult run_hydrostatic(const CaseOptions& options) {
+  CaseResult r;
+  r.name = "hydrostatic";
+  const std::string plot =
+      options.report_dir.empty() ? "" : options.report_dir + "/hydrostatic_pressure.csv";
+  const HydrostaticMetrics m = measure_hydrostatic({}, plot);
+  const sim::CaseSettings settings = load_shipped_case("hydrostatic");
+  r.at_most("pressure_l2_error_percent", m.pressure_l2_error_percent, 2.0,
+            "issue 3: interior pressure vs rho0 |g| (H_s - z), relative L2 <= 2 %");
+  r.at_most("final_density_error_percent", m.final_density_error_percent,
+            settings.solver.density.max_density_error_percent,
+            "the case's solver tolerance (cases/hydrostatic.json)");
+  r.at_most("height_change_percent", m.height_change_percent, 1.0,
+            "issue 3: volume (column height) change <= 1 %");
+  r.at_most("late_to_early_kinetic_energy", m.late_to_early_kinetic_energy, 1.0,
+            "issue 3: kinetic energy decays (last quarter of the run below the first)");
+  r.at_most("final_max_speed_m_s", m.final_max_speed_m_s, m.speed_limit_m_s,
+            "issue 3: max speed at the end <= 1e-3 sqrt(|g| H)");
+  r.report("settled_height_m", m.settled_height_m, "top-layer mean + r");
+  r.report("interior_particles", m.interior_particles, "more than h from walls and surface");
+  if (!plot.empty()) r.notes.push_back("plot data (z, p, p_exact): " + plot);
+  return r;
+}
+
+}  // namespace gsph::validation

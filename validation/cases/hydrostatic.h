@@ -1,0 +1,28 @@
+// Validation case `hydrostatic`: a water column at rest in a box of Akinci 2012 boundary particles
+// under gravity (cases/hydrostatic.json). After settling the interior pressure must match
+// rho0 |g| (H_s - z), the column keep its volume and the fluid come to rest.
+#pragma once
+#include <string>
+
+#include "validation/cases/case_result.h"
+
+namespace gsph::validation {
+
+struct HydrostaticMetrics {
+  double pressure_l2_error_percent = 0;     // interior particles, relative L2
+  double final_density_error_percent = 0;   // the last density solve's average error
+  double height_change_percent = 0;         // |H_s - H0| / H0
+  double late_to_early_kinetic_energy = 0;  // mean KE of the last quarter / of the first quarter
+  double final_max_speed_m_s = 0;
+  double speed_limit_m_s = 0;               // 1e-3 sqrt(|g| H0)
+  double settled_height_m = 0;
+  int interior_particles = 0;
+};
+
+// `overrides` are --set assignments applied to cases/hydrostatic.json (e.g. another boundary).
+HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides,
+                                       const std::string& plot_csv_path);
+
+CaseResult run_hydrostatic(const CaseOptions& options);
+
+}  // namespace gsph::validation

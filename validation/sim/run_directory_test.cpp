@@ -1,0 +1,80 @@
+// Pins the run directory of design.md: case.json, stats.csv (one row per step), residual
+// histories of the chosen steps and summary.json, and a diverged run that stops with
+// DivergenceError while leaving valid files with status "diverged".
+#include "sim/run_directory.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.h"
+#include "io/case_reader.h"
+#include "sim/run_case.h"
+#include "validation/cases/case_files.h"
+
+namespace gsph::sim {
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+long count_lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
+
+class CountingSink : public FrameSink {
+ public:
+  void write_frame(const FrameInfo& info, const ParticleSet& fluid, const sph::BoundaryParticles*) override {
+    frames.push_back(info);
+    particles = fluid.size();
+  }
+  void finish(const RunRecord& record) override { finished_steps = record.steps.size(); }
+  std::vector<FrameInfo> frames;
+  std::size_t particles = 0;
+  std::size_t finished_steps = 0;
+};
+
+TEST(RunDirectory, WritesCaseStatsHistoriesSummaryAndFrames) {
+  const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/run_directory";
+  std::filesystem::remove_all(dir);
+  nlohmann::json effective;
+  const CaseSettings settings = load_case(validation::case_file_path("default"),
+                                          {"time.end_time_s=0.05", "output.residual_history_step=3",
+                                           "output.frame_interval_steps=10"},
+                                          &effective);
+  Simulation simulation(settings);
+  CountingSink sink;
+  const RunRecord record = run_simulation(simulation, effective, {dir, {&sink}, false});
+  const long steps = simulation.step_count();
+  EXPECT_EQ(count_lines(read_text(dir + "/stats.csv")), steps + 1);  // header + one row per step
+  EXPECT_EQ(io::parse_json_file(dir + "/case.json"), effective);
+  EXPECT_EQ(io::parse_json_file(dir + "/summary.json")["status"], "completed");
+  const std::string histories = read_text(dir + "/residual_history.csv");
+  EXPECT_NE(histories.find("\n3,density,1,"), std::string::npos);
+  EXPECT_EQ(sink.frames.front().frame, 0);  // the initial state
+  EXPECT_EQ(static_cast<long>(sink.frames.size()), 1 + steps / 10);
+  EXPECT_EQ(sink.finished_steps, static_cast<std::size_t>(steps));
+}
+
+TEST(RunDirectory, DivergedRunThrowsAndLeavesValidFiles) {
+  const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/diverged";
+  std::filesystem::remove_all(dir);
+  nlohmann::json effective;
+  // A fluid thrown at 1e4 m/s leaves the container far behind within a step.
+  const CaseSettings settings = load_case(validation::case_file_path("default"),
+                                          {"fluid_blocks.0.velocity_m_s=[10000,0,0]"}, &effective);
+  Simulation simulation(settings);
+  EXPECT_THROW(run_simulation(simulation, effective, {dir, {}, false}), DivergenceError);
+  const nlohmann::json summary = io::parse_json_file(dir + "/summary.json");
+  EXPECT_EQ(summary["status"], "diverged");
+  EXPECT_NE(summary["message"].get<std::string>().find("particle"), std::string::npos);
+  EXPECT_EQ(count_lines(read_text(dir + "/stats.csv")), simulation.step_count() + 1);
+}
+
+}  // namespace
+}  // namespace gsph::sim

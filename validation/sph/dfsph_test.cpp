@@ -1,0 +1,108 @@
+// Pins the DFSPH building blocks: the factor is the exact inverse of the own-particle response
+// of the predicted density (BK17 Eq. 11), the pairwise pressure update conserves momentum, and
+// Akinci boundary volumes are 1 / sum_k W_bk.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "sph/boundary_akinci2012.h"
+#include "sph/density_and_factor.h"
+#include "sph/pair_kernels.h"
+#include "sph/pressure_update.h"
+
+namespace gsph::sph {
+namespace {
+
+struct Cluster {
+  ParticleSet fluid;
+  BoundaryParticles boundary;
+  Neighborhood neighbors;
+  PairKernels pairs;
+  std::vector<double> factor;
+};
+
+// A jittered 6^3 lattice (spacing 0.01 m, +-0.1 spacing) resting on a two-layer floor patch.
+Cluster make_cluster(const Kernel& kernel) {
+  Cluster c;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1e-3, 1e-3);
+  c.fluid.resize(216);
+  for (int k = 0; k < 216; ++k) {
+    c.fluid.position_m[k] = Vec3(0.005 + 0.01 * (k % 6), 0.005 + 0.01 * (k / 6 % 6), 0.005 + 0.01 * (k / 36)) +
+                            Vec3(u(rng), u(rng), u(rng));
+    c.fluid.velocity_m_s[k] = Vec3(u(rng), u(rng), u(rng)) * 100;
+    c.fluid.mass_kg[k] = 1e-3;
+  }
+  for (int a = -2; a < 8; ++a)
+    for (int b = -2; b < 8; ++b)
+      for (int layer = 0; layer < 2; ++layer)
+        c.boundary.position_m.emplace_back(0.005 + 0.01 * a, 0.005 + 0.01 * b, -0.005 - 0.01 * layer);
+  finalize_boundary(c.boundary, kernel, 1000);
+  update_neighbors(c.neighbors, c.fluid.position_m, &c.boundary.grid, c.boundary.position_m,
+                   kernel.support_radius_m());
+  compute_pair_kernels(c.pairs, kernel, c.fluid.position_m, c.boundary.position_m, c.neighbors);
+  compute_density_and_factor(c.fluid, {c.neighbors, c.pairs, c.boundary.mass_kg}, kernel, c.factor);
+  return c;
+}
+
+TEST(DfsphFactor, InvertsTheOwnParticleDensityResponse) {
+  const Kernel kernel(KernelType::cubic_spline, 0.02);
+  Cluster c = make_cluster(kernel);
+  const StepPairs pairs{c.neighbors, c.pairs, c.boundary.mass_kg};
+  const double dt = 1e-3;
+  for (Index i : {0u, 7u, 100u, 215u}) {  // a floor corner, a floor particle, interior, top corner
+    std::vector<double> rate0(c.fluid.size()), rate1(c.fluid.size()), q(c.fluid.size(), 0.0);
+    compute_density_rate(c.fluid, pairs, rate0);
+    ParticleSet moved = c.fluid;
+    q[i] = 1.0;
+    apply_stiffness_to_velocities(moved, pairs, q, dt);
+    compute_density_rate(moved, pairs, rate1);
+    // Derivation (density_and_factor.h): a unit stiffness at i alone changes i's density rate by
+    // -dt / factor_i exactly (linear in v); 1e-9 relative covers round-off of the sums.
+    EXPECT_NEAR((rate1[i] - rate0[i]) * c.factor[i] / -dt, 1.0, 1e-9) << i;
+  }
+}
+
+TEST(PressureUpdate, ConservesMomentumWithoutBoundary) {
+  const Kernel kernel(KernelType::cubic_spline, 0.02);
+  Cluster c = make_cluster(kernel);
+  NeighborList no_boundary;
+  no_boundary.offsets.assign(c.fluid.size() + 1, 0);
+  c.neighbors.boundary = no_boundary;
+  const StepPairs pairs{c.neighbors, c.pairs, {}};
+  std::vector<double> q(c.fluid.size());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1e-3);
+  for (double& x : q) x = u(rng);
+  Vec3 before = Vec3::Zero(), after = Vec3::Zero();
+  double scale = 0;
+  for (std::size_t i = 0; i < c.fluid.size(); ++i) before += c.fluid.mass_kg[i] * c.fluid.velocity_m_s[i];
+  const ParticleSet old = c.fluid;
+  apply_stiffness_to_velocities(c.fluid, pairs, q, 1e-3);
+  for (std::size_t i = 0; i < c.fluid.size(); ++i) {
+    after += c.fluid.mass_kg[i] * c.fluid.velocity_m_s[i];
+    scale += c.fluid.mass_kg[i] * (c.fluid.velocity_m_s[i] - old.velocity_m_s[i]).norm();
+  }
+  // Pair terms m_i m_j (q_i + q_j) gradW_ij are exactly antisymmetric; 1e-13 of the total impulse
+  // allows for the round-off of summing 216 x ~30 terms in different orders.
+  EXPECT_LT((after - before).norm(), 1e-13 * scale);
+}
+
+TEST(AkinciBoundary, VolumeIsInverseKernelSum) {
+  const Kernel kernel(KernelType::cubic_spline, 0.02);
+  BoundaryParticles b;
+  for (int a = 0; a < 7; ++a)
+    for (int c = 0; c < 7; ++c)
+      for (int d = 0; d < 7; ++d) b.position_m.emplace_back(0.01 * a, 0.01 * c, 0.01 * d);
+  finalize_boundary(b, kernel, 1000);
+  // The centre of a 7^3 block sees a full lattice within h = 2 spacings: Psi = 1 / (lattice sum),
+  // the lattice sum being (1 - 2.7534e-5) / spacing^3 (kernel_moments, exact lattice value).
+  const std::size_t centre = 3 * 49 + 3 * 7 + 3;
+  EXPECT_NEAR(b.volume_m3[centre] * (1 - 2.7534e-5) / 1e-6, 1.0, 1e-6);
+  EXPECT_NEAR(b.mass_kg[centre], 1000 * b.volume_m3[centre], 1e-18);
+  // A corner sees fewer neighbours: larger volume (Akinci 2012: compensates missing samples).
+  EXPECT_GT(b.volume_m3[0], b.volume_m3[centre]);
+}
+
+}  // namespace
+}  // namespace gsph::sph
