@@ -85,16 +85,21 @@ void JsonFieldReader::finish() const {
   }
 }
 
+nlohmann::json parse_json_text(std::string_view text, const std::string& file) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double (1e999)
+    throw InputError(file + ": not valid JSON: " + e.what());
+  }
+}
+
 nlohmann::json parse_json_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open the file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  try {
-    return nlohmann::json::parse(buffer.str());
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
+  return parse_json_text(buffer.str(), path);
 }
 
 void apply_override(nlohmann::json& root, const std::string& assignment) {
@@ -108,6 +113,8 @@ void apply_override(nlohmann::json& root, const std::string& assignment) {
     value = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error&) {
     value = text;  // a bare word such as wendland_c2 is a string
+  } catch (const nlohmann::json::out_of_range& e) {
+    throw InputError("--set", path, "a value within the range of a double", text + " (" + e.what() + ")");
   }
   nlohmann::json* node = &root;
   std::stringstream parts(path);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -178,6 +179,8 @@ nlohmann::json write_settings(S settings) {
 
 // Parses a file as JSON; InputError with line/column on a syntax error, or if it cannot be read.
 nlohmann::json parse_json_file(const std::string& path);
+// The same for JSON text in memory; `file` names it in the message.
+nlohmann::json parse_json_text(std::string_view text, const std::string& file);
 
 // Applies `--set key.path=value` to a case JSON. The value is parsed as JSON when it can be
 // (numbers, true/false, arrays, quoted strings) and taken as a plain string otherwise.

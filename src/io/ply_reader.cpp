@@ -281,6 +281,13 @@ PlyReadResult parse_ply(std::string_view bytes, const std::string& file) {
                        "more values: the counts do not match the data");
   }
   cloud.resize(kept);
+  // Dropping a few broken Gaussians keeps a scene usable; dropping all of them leaves nothing to
+  // simulate or render, which is a broken file rather than a scene.
+  if (n > 0 && kept == 0)
+    throw InputError(file, "element vertex", "at least one Gaussian with finite values and a non-zero quaternion",
+                     "no usable Gaussian: " + std::to_string(result.dropped_non_finite) + " of " +
+                         std::to_string(n) + " with NaN or infinite values, " +
+                         std::to_string(result.dropped_zero_rotation) + " with rot_0..3 = 0");
   if (result.dropped_non_finite > 0)
     result.warnings.push_back(file + ": dropped " + std::to_string(result.dropped_non_finite) +
                               " of " + std::to_string(n) + " Gaussians with NaN or infinite values");

@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numbers>
+#include <sstream>
 
 #include "core/errors.h"
 #include "io/case_reader.h"
@@ -59,10 +62,40 @@ const nlohmann::json& require(const nlohmann::json& object, const char* key, con
   if (it == object.end()) throw InputError(file, path + key, expected, "nothing (missing key)");
   return *it;
 }
+// The camera code inverts camera-to-world by transposing its rotation, so a scaled, sheared,
+// mirrored or singular matrix would give a silently wrong view: refuse it. Blender writes
+// matrix_world from float32, so a genuine rotation is orthonormal to ~1e-7; 1e-4 accepts any such
+// file and still rejects a scale of 1.0001.
+void require_rigid_camera_to_world(const Eigen::Matrix4d& m, const std::string& file,
+                                   const std::string& key) {
+  const Eigen::RowVector4d last_row = m.row(3);
+  if ((last_row - Eigen::RowVector4d(0, 0, 0, 1)).cwiseAbs().maxCoeff() > 1e-6) {
+    std::ostringstream found;
+    found << "last row " << last_row;
+    throw InputError(file, key, "a rigid transform with last row 0 0 0 1", found.str());
+  }
+  const Mat3 r = m.topLeftCorner<3, 3>();
+  const double orthonormality_error = (r.transpose() * r - Mat3::Identity()).cwiseAbs().maxCoeff();
+  const double det = r.determinant();
+  if (orthonormality_error > 1e-4 || det < 0) {
+    std::ostringstream found;
+    found << "a 3x3 part with det " << det << " and max |R^T R - I| " << orthonormality_error
+          << (det == 0 ? " (singular)" : "");
+    throw InputError(file, key, "a rotation in the upper-left 3x3 (orthonormal, det +1)", found.str());
+  }
+}
+
 }  // namespace
 
 NerfSyntheticCameras read_nerf_synthetic_cameras(const std::string& path) {
-  const nlohmann::json root = io::parse_json_file(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open the file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_nerf_synthetic_cameras(text, path);
+}
+
+NerfSyntheticCameras parse_nerf_synthetic_cameras(std::string_view text, const std::string& path) {
+  const nlohmann::json root = io::parse_json_text(text, path);
   if (!root.is_object()) throw InputError(path, "", "a JSON object", root.dump().substr(0, 60));
   NerfSyntheticCameras cameras;
   const nlohmann::json& angle = require(root, "camera_angle_x", path, "", "a number in (0, pi)");
@@ -91,6 +124,7 @@ NerfSyntheticCameras read_nerf_synthetic_cameras(const std::string& path) {
     if (!well_formed)
       throw InputError(path, frame_path + "transform_matrix", matrix_form,
                        matrix.dump().substr(0, 60));
+    require_rigid_camera_to_world(parsed.transform_matrix, path, frame_path + "transform_matrix");
     const auto file_it = frame.find("file_path");
     if (file_it != frame.end() && file_it->is_string()) parsed.file_path = file_it->get<std::string>();
     cameras.frames.push_back(parsed);

@@ -4,6 +4,7 @@
 #pragma once
 #include <Eigen/Dense>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/settings_fields.h"
@@ -52,8 +53,11 @@ struct NerfSyntheticCameras {
 
 // Reads a NeRF-Synthetic transforms_*.json (keys "camera_angle_x" and "frames"[i].
 // "transform_matrix" 4x4 row-major; other keys are ignored, as those files carry extra ones).
-// InputError naming the file and key on a missing/malformed entry.
+// InputError naming the file and key on a missing/malformed entry, or a transform_matrix that is
+// not rigid (upper-left 3x3 a rotation, last row 0 0 0 1).
 NerfSyntheticCameras read_nerf_synthetic_cameras(const std::string& path);
+// The same from the file's text; `path` names it in messages.
+NerfSyntheticCameras parse_nerf_synthetic_cameras(std::string_view text, const std::string& path);
 
 // The orbit the paper's code moves its camera along: a camera at `radius_m` from `centre_m`,
 // looking at it, at azimuth (about `up`) and elevation (above the plane normal to `up`); every frame

@@ -2,3 +2,9 @@
 gsph_add_test(app_test
   SOURCES info_command_test.cpp ${GSPH_SOURCE_DIR}/src/app/info_command.cpp
   LIBS gsph_io)
+
+# The malformed-input corpus: every file through the real `gsph`, exit code 2 and a named problem.
+add_test(NAME BadInputs.CorpusRejectedWithExitCode2
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.py $<TARGET_FILE:gsph>
+          ${GSPH_SOURCE_DIR}/validation/data/bad)
+set_tests_properties(BadInputs.CorpusRejectedWithExitCode2 PROPERTIES LABELS unit TIMEOUT 600)

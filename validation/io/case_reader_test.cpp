@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 namespace gsph::io {
 namespace {
 
@@ -132,6 +134,26 @@ TEST(CaseReader, OverrideOfUnknownKeyFailsOnRead) {
 
 namespace gsph::io {
 namespace {
+
+TEST(CaseReader, NumberBeyondDoubleIsAnInputError) {
+  // nlohmann::json reports 1e999 as out_of_range, not parse_error: both must become InputError.
+  const std::string path = std::string(GSPH_BINARY_DIR) + "/case_overflow.json";
+  std::ofstream(path) << R"({"inner": {"max_density_error_percent": 1e999}})";
+  try {
+    parse_json_file(path);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": not valid JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("overflow"), std::string::npos) << e.what();
+  }
+  nlohmann::json root = nlohmann::json::object();
+  try {
+    apply_override(root, "inner.max_iterations=1e999");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("inner.max_iterations"), std::string::npos) << e.what();
+  }
+}
 
 TEST(CaseReader, DescriberListsEveryKeyWithDefaultAndRange) {
   Outer o;

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "core/errors.h"
 #include "io/ply_reader.h"
@@ -148,6 +149,19 @@ TEST(PlyMalformed, NanIsDroppedNotAnError) {
   const PlyReadResult r = parse_ply(with_nan, "nan.ply");
   EXPECT_EQ(r.dropped_non_finite, 1u);
   EXPECT_EQ(r.cloud.size(), 2u);
+}
+
+TEST(PlyMalformed, NoUsableGaussianIsAnError) {
+  // Every vertex dropped (one NaN, one zero quaternion) leaves nothing to read: refused, not an
+  // empty scene.
+  GaussianCloud cloud = testing::random_cloud(2, 0, false, 1);
+  cloud.position[0] = std::numeric_limits<float>::quiet_NaN();
+  for (int k = 0; k < 4; ++k) cloud.rotation_wxyz[4 + k] = 0;
+  const std::string message =
+      error_reading("no_usable.ply", format_ply(cloud, PlyFormat::binary_little_endian));
+  EXPECT_MENTIONS(message, "no usable Gaussian");
+  EXPECT_MENTIONS(message, "1 of 2 with NaN");
+  EXPECT_MENTIONS(message, "1 with rot_0..3 = 0");
 }
 
 }  // namespace

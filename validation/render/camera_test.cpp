@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <tuple>
 
 #include "core/errors.h"
 #include "render/rasterizer.h"
@@ -99,6 +100,44 @@ TEST(Camera, MalformedTransformsFileNamesTheKey) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("frames[0].transform_matrix"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Camera, NonRigidTransformMatrixIsRefused) {
+  // The camera transposes the rotation to invert it, so only a rigid camera-to-world is usable;
+  // a genuine one (round-off 1e-17 here) passes the 1e-4 orthonormality test, the others fail.
+  const Eigen::Matrix4d rigid = opengl_camera_to_world(Vec3(1.2, -3.6, 1.5), Vec3(0, 0, 0.3), Vec3(0, 0, 1));
+  auto message_for = [](const std::string& name, const Eigen::Matrix4d& m) -> std::string {
+    std::ostringstream json;
+    json.precision(17);
+    json << "{\"camera_angle_x\": 0.69, \"frames\": [{\"transform_matrix\": [";
+    for (int r = 0; r < 4; ++r)
+      json << (r ? "," : "") << "[" << m(r, 0) << "," << m(r, 1) << "," << m(r, 2) << "," << m(r, 3) << "]";
+    json << "]}]}";
+    try {
+      read_nerf_synthetic_cameras(write_transforms(name, json.str()));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_EQ(message_for("transforms_rigid.json", rigid), "");
+  Eigen::Matrix4d singular = rigid;
+  singular.topLeftCorner<3, 3>().setZero();
+  Eigen::Matrix4d scaled = rigid;
+  scaled.topLeftCorner<3, 3>() *= 1.001;
+  Eigen::Matrix4d mirrored = rigid;
+  mirrored.col(0) *= -1;
+  Eigen::Matrix4d projective = rigid;
+  projective(3, 2) = 0.5;
+  for (const auto& [name, m, text] :
+       {std::tuple{"transforms_singular.json", singular, "(singular)"},
+        std::tuple{"transforms_scaled.json", scaled, "orthonormal, det +1"},
+        std::tuple{"transforms_mirrored.json", mirrored, "det -1"},
+        std::tuple{"transforms_projective.json", projective, "last row"}}) {
+    const std::string message = message_for(name, m);
+    EXPECT_NE(message.find("frames[0].transform_matrix"), std::string::npos) << name << ": " << message;
+    EXPECT_NE(message.find(text), std::string::npos) << name << ": " << message;
   }
 }
 

@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""Runs `gsph` on every file of the malformed-input corpus (validation/data/bad/expected.tsv) and
+checks the contract of design.md: exit code 2, a message on stderr that names the problem (the
+row's substring), no crash, and no output file left behind.
+Usage: bad_inputs_test.py GSPH_BINARY CORPUS_DIR"""
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+
+def command_for(gsph, corpus, name, kind, extra, tmp):
+    path = os.path.join(corpus, name)
+    small = ["--width", "16", "--height", "16"]
+    if kind == "info":
+        return [gsph, "info", path], None
+    if kind == "render":
+        return [gsph, "render", path, "-o", os.path.join(tmp, "out.png")] + small, "out.png"
+    if kind == "fill":
+        return [gsph, "fill", path, "-o", os.path.join(tmp, "out.ply")], "out.ply"
+    if kind == "run":
+        return [gsph, "run", path, "-o", os.path.join(tmp, "run"), "--quiet",
+                "--set", "time.end_time_s=0.002"], "run"
+    if kind == "camera":
+        good = os.path.join(corpus, "helpers", "good.ply")
+        return [gsph, "render", good, "-o", os.path.join(tmp, "out.png"), "--camera", path] + small + extra, "out.png"
+    if kind == "resume":
+        # A copy: a resume writes into its directory, and the corpus must stay as committed.
+        copy = os.path.join(tmp, name)
+        shutil.copytree(path, copy)
+        return [gsph, "run", "--resume", copy, "--quiet"], None
+    raise ValueError(f"unknown command kind {kind!r} for {name}")
+
+
+def main():
+    gsph, corpus = sys.argv[1], sys.argv[2]
+    failures, count = [], 0
+    with open(os.path.join(corpus, "expected.tsv")) as table:
+        for line in table:
+            if line.startswith("#") or not line.strip():
+                continue
+            name, kind, code, substring, *rest = line.rstrip("\n").split("\t")
+            extra = rest[0].split() if rest and rest[0] else []
+            count += 1
+            with tempfile.TemporaryDirectory() as tmp:
+                argv, output = command_for(gsph, corpus, name, kind, extra, tmp)
+                try:
+                    done = subprocess.run(argv, capture_output=True, text=True, timeout=120)
+                except subprocess.TimeoutExpired:
+                    failures.append(f"{name}: no answer within 120 s")
+                    continue
+                problems = []
+                if done.returncode != int(code):
+                    problems.append(f"exit code {done.returncode}, expected {code}")
+                if substring not in done.stderr:
+                    problems.append(f"stderr lacks {substring!r}")
+                if output and os.path.exists(os.path.join(tmp, output)):
+                    problems.append(f"left an output {output} behind")
+                if problems:
+                    failures.append(f"{name} ({kind}): " + "; ".join(problems) +
+                                    f"\n    stderr: {done.stderr.strip()[:400]}")
+    for f in failures:
+        print("FAIL", f)
+    print(f"{count - len(failures)} of {count} malformed inputs rejected as expected")
+    return 1 if failures or count < 30 else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
