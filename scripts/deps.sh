@@ -19,6 +19,7 @@ packages=(
   python3-matplotlib python3-numpy          # plots in scripts/
   xvfb xauth                                # headless ParaView rendering in tests
   time                                      # /usr/bin/time -v for peak memory in scripts/bench.sh
+  clang libclang-rt-14-dev                  # libFuzzer + sanitizer runtimes for scripts/fuzz.sh
 )
 
 missing=()
