@@ -3,14 +3,23 @@
 #include <cmath>
 #include <string>
 
+#include "core/errors.h"
+#include "io/case_reader.h"
 #include "sim/simulation.h"
 #include "validation/cases/case_files.h"
 
 namespace gsph::validation {
 
 FreeFallMetrics measure_free_fall(double position_jitter_m) {
-  const sim::CaseSettings settings = load_shipped_case(
-      "free_fall", {"fluid_blocks.0.position_jitter_m=" + std::to_string(position_jitter_m)});
+  // --set cannot index into arrays: replace the one block with its jittered copy.
+  const sim::CaseSettings shipped = load_shipped_case("free_fall");
+  GSPH_CHECK(shipped.fluid_blocks.size() == 1, "cases/free_fall.json has one block");
+  sim::FluidBlockSettings block = shipped.fluid_blocks[0];
+  block.position_jitter_m = position_jitter_m;
+  std::vector<sim::FluidBlockSettings> blocks{block};
+  nlohmann::json array = nlohmann::json::array();
+  for (auto& b : blocks) array.push_back(io::write_settings(b));
+  const sim::CaseSettings settings = load_shipped_case("free_fall", {"fluid_blocks=" + array.dump()});
   sim::Simulation simulation(settings);
   const Vec3 x0 = centre_of_mass_m(simulation.fluid());
   const Vec3 v0 = settings.fluid_blocks.at(0).velocity_m_s;
