@@ -28,10 +28,16 @@ sph::SolveReport solve_density_direct(ParticleSet& particles, const sph::StepPai
   report.initial_error_percent = average_compression_percent(initial_error, rest_density_kg_m3);
   const double threshold = settings.activation_error_percent / 100 * rest_density_kg_m3;
   // A particle without neighbours has A_ii = 0 (no pressure can act on it): never in the set.
-  // Start from every other particle: starting from the compressed ones only would grow the set
-  // one layer per factorisation in a column whose compression sits at the floor.
+  // Start from last step's set plus the compressed particles (the set changes little between
+  // steps); without a last step from every particle, because starting from the compressed ones
+  // only grows the set by one layer per factorisation above a compressed floor.
+  const bool has_last_step =
+      std::any_of(particles.kappa_density.begin(), particles.kappa_density.end(),
+                  [](double q_i) { return q_i > 0; });
   std::vector<char> active(n);
-  for (std::size_t i = 0; i < n; ++i) active[i] = system.diagonal[i] < 0;
+  for (std::size_t i = 0; i < n; ++i)
+    active[i] = system.diagonal[i] < 0 &&
+                (!has_last_step || particles.kappa_density[i] > 0 || initial_error[i] > threshold);
   Vector q = Vector::Zero(n);
   Vector error = initial_error;
   while (report.iterations < settings.max_active_set_iterations) {

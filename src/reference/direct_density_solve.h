@@ -34,7 +34,8 @@ struct DirectDensitySolveDetails {
   bool active_set_stable = false;
 };
 
-// Reads x, v (the predicted v*), m, rho; writes v, kappa_density = q and pressure_pa = rho^2 q >= 0.
+// Reads x, v (the predicted v*), m, rho and kappa_density (last step's q: its positive entries start
+// the active set); writes v, kappa_density = q and pressure_pa = rho^2 q >= 0.
 // The report's iterations are active-set iterations; its errors are the average compressive
 // predicted density error in % of rho0, as in solve_density; converged = the set became stable.
 sph::SolveReport solve_density_direct(ParticleSet& particles, const sph::StepPairs& pairs,
