@@ -16,9 +16,10 @@ Camera camera_for_frame(const CameraSettings& camera, int width_px, int height_p
   std::filesystem::path path(camera.transforms_file);
   if (path.is_relative() && !case_directory.empty()) path = std::filesystem::path(case_directory) / path;
   const NerfSyntheticCameras cameras = read_nerf_synthetic_cameras(path.string());
-  if (camera.transforms_frame >= int(cameras.frames.size()))
+  // --frame reaches here without the case reader's range check: a negative index too.
+  if (camera.transforms_frame < 0 || camera.transforms_frame >= int(cameras.frames.size()))
     throw InputError(path.string(), "render.camera.transforms_frame",
-                     "a frame index below " + std::to_string(cameras.frames.size()),
+                     "a frame index in 0 .. " + std::to_string(cameras.frames.size() - 1),
                      std::to_string(camera.transforms_frame));
   return camera_from_opengl_camera_to_world(cameras.frames[camera.transforms_frame].transform_matrix,
                                             cameras.camera_angle_x_rad, width_px, height_px);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "io/case_reader.h"
 
 namespace gsph::render {
@@ -47,6 +49,28 @@ TEST(RenderSettings, NerfSyntheticCameraNeedsItsFile) {
   CameraSettings camera;
   camera.kind = CameraKind::nerf_synthetic;
   EXPECT_THROW(camera_for_frame(camera, 64, 64, 0, ""), InputError);
+}
+
+TEST(RenderSettings, FrameIndexOutsideTheFileIsAnInputError) {
+  // The file has frames 0 and 1; -1 (from --frame, which bypasses the case reader) and 2 are refused.
+  const std::string path = std::string(GSPH_BINARY_DIR) + "/transforms_two_frames.json";
+  const char* rigid = "[[1,0,0,0],[0,0,-1,-4],[0,1,0,0],[0,0,0,1]]";
+  std::ofstream(path) << "{\"camera_angle_x\": 0.69, \"frames\": [{\"transform_matrix\": " << rigid
+                      << "}, {\"transform_matrix\": " << rigid << "}]}";
+  CameraSettings camera;
+  camera.kind = CameraKind::nerf_synthetic;
+  camera.transforms_file = path;
+  camera.transforms_frame = 1;
+  EXPECT_NO_THROW(camera_for_frame(camera, 64, 64, 0, ""));
+  for (int frame : {-1, 2}) {
+    camera.transforms_frame = frame;
+    try {
+      camera_for_frame(camera, 64, 64, 0, "");
+      ADD_FAILURE() << "frame " << frame << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("a frame index in 0 .. 1"), std::string::npos) << e.what();
+    }
+  }
 }
 
 }  // namespace

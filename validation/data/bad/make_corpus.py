@@ -182,6 +182,8 @@ transforms("transforms_angle_string.json", {"camera_angle_x": "0.69", "frames": 
            "camera_angle_x")
 transforms("transforms_frame_out_of_range.json", {"camera_angle_x": 0.69, "frames": [{"transform_matrix": tf_matrix}]},
            "transforms_frame", "--frame 3")
+transforms("transforms_frame_negative.json", {"camera_angle_x": 0.69, "frames": [{"transform_matrix": tf_matrix}]},
+           "a frame index in 0 .. 0", "--frame -1")
 transforms("transforms_invalid_json.json", '{"camera_angle_x": 0.69, "frames": [', "not valid JSON")
 
 put("text_run.h5", "this is a text file, not an archive\n", "info", "not an HDF5 file")
