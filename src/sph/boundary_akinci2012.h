@@ -22,12 +22,17 @@ struct AkinciBoundarySettings {
   // in the first step pushes corner particles into the wall. 0.05 spacing already puts every
   // lattice particle at rho <= rho0 (measured on a filled box).
   double wall_gap_spacings = 0.05;
+  // Also clamp particles into the container (boundary_aabb, restitution 0): the cubic spline's
+  // gradient vanishes as r -> 0, so a fast particle pressed into a wall can tunnel through the
+  // boundary particles (seen in the dam break's back corner); the clamp keeps it in the tank.
+  bool clamp_to_box = true;
 };
 
 template <class V>
 void visit_fields(V& v, AkinciBoundarySettings& s) {
   v.integer("layers", s.layers, Range::closed(1, 8), "lattice layers of spacing 2r per wall");
   v.number("wall_gap_spacings", s.wall_gap_spacings, Range::closed(0, 1), "spacings 2r");
+  v.boolean("clamp_to_box", s.clamp_to_box, "also clamp particles into the container");
 }
 
 struct BoundaryParticles {
