@@ -4,6 +4,7 @@ add_executable(gsph
   validate_command.cpp
   info_command.cpp
   render_command.cpp
+  png_frame_sink.cpp
   fill_command.cpp
   run_command.cpp
 )
