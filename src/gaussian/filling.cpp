@@ -55,33 +55,13 @@ ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settin
   rep.mode = settings.mode;
   rep.surface_input = surface.size();
   rep.grid_spacing_m = grid_spacing;
-
   Vec3 lo, hi;
   bounding_box(surface, lo, hi);
-  std::vector<Index> kept;
-  switch (settings.subsampling) {
-    case SurfaceSubsampling::none:
-      kept.resize(surface.size());
-      for (std::size_t n = 0; n < kept.size(); ++n) kept[n] = Index(n);
-      break;
-    case SurfaceSubsampling::voxel:
-      kept = keep_most_opaque_per_cell(surface,
-                                       lattice_over_box(lo, hi, lattice_spacing, 0));
-      break;
-    case SurfaceSubsampling::random_fraction:
-      kept = keep_random_fraction(surface.size(), settings.keep_fraction,
-                                  std::uint64_t(settings.seed));
-      break;
-  }
-  ParticleSet out;
-  out.sh_degree = surface.sh_degree;
-  for (Index n : kept) out.append_from(surface, n);
-  for (std::size_t n = 0; n < out.size(); ++n) out.seeded[n] = 0;
-  rep.surface_kept = out.size();
 
   std::vector<Vec3> seeds;
+  std::vector<std::uint8_t> on_outer_surface;  // empty: every Gaussian counts as outer
+  const PointKdTree tree(surface.position_m);
   if (settings.mode != FillMode::none) {
-    const PointKdTree tree(surface.position_m);
     SmoothedOpacityParameters field;
     field.k_neighbors = settings.k_neighbors;
     field.neighbor_radius_m = settings.neighbor_radius_scale * grid_spacing;
@@ -90,12 +70,6 @@ ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settin
       seeds = paper_seeds(tree, surface.opacity, lo, hi, grid_spacing, settings.opacity_threshold,
                           field, rep);
     } else {
-      SolidInteriorParameters p;
-      p.field = field;
-      p.grid_spacing_m = grid_spacing;
-      p.opacity_threshold = settings.opacity_threshold;
-      p.lattice_spacing_m = lattice_spacing;
-      p.margin_m = settings.margin_factor * r;
       if (std::abs(grid_spacing / lattice_spacing - std::round(grid_spacing / lattice_spacing)) >
               1e-9 ||
           grid_spacing < lattice_spacing)
@@ -103,35 +77,70 @@ ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settin
                          "an even number (the grid spacing a multiple of the 2r lattice) in mode "
                          "solid",
                          std::to_string(settings.grid_spacing_factor));
-      SolidInteriorSeeds solid = solid_interior_seeds(tree, surface.opacity, surface.covariance_m2, lo, hi, p);
+      SolidInteriorParameters p;
+      p.field = field;
+      p.grid_spacing_m = grid_spacing;
+      p.opacity_threshold = settings.opacity_threshold;
+      p.lattice_spacing_m = lattice_spacing;
+      p.margin_m = settings.margin_factor * r;
+      SolidInteriorSeeds solid =
+          solid_interior_seeds(tree, surface.opacity, surface.covariance_m2, lo, hi, p);
       seeds = std::move(solid.positions);
       rep.grid_nodes = solid.grid_nodes;
       rep.band_nodes = solid.band_nodes;
       rep.exterior_nodes = solid.exterior_nodes;
       rep.enclosed_nodes = solid.enclosed_nodes;
+      rep.buried_dropped = solid.buried_gaussians;
+      on_outer_surface = std::move(solid.on_outer_surface);
     }
-    // Seeds copy SH colour and opacity from their nearest surface Gaussian (the paper).
-    Index next_id = 0;
-    for (Index id : surface.id) next_id = std::max(next_id, Index(id + 1));
-    const double r_iso = settings.isotropic_radius_factor * r;
-    const std::size_t block = 3 * std::size_t(surface.sh_coefficients_per_channel());
-    const std::size_t first = out.size();
-    out.resize(first + seeds.size());
-    std::vector<Index> source(seeds.size());
-    const long n_seeds = long(seeds.size());
+  }
+
+  // Solid mode replaces buried Gaussians by seeds; the outer ones are subsampled.
+  ParticleSet outer;
+  outer.sh_degree = surface.sh_degree;
+  for (std::size_t n = 0; n < surface.size(); ++n)
+    if (on_outer_surface.empty() || on_outer_surface[n]) outer.append_from(surface, n);
+  std::vector<Index> kept;
+  switch (settings.subsampling) {
+    case SurfaceSubsampling::none:
+      kept.resize(outer.size());
+      for (std::size_t n = 0; n < kept.size(); ++n) kept[n] = Index(n);
+      break;
+    case SurfaceSubsampling::voxel:
+      kept = keep_most_opaque_per_cell(outer, lattice_over_box(lo, hi, lattice_spacing, 0));
+      break;
+    case SurfaceSubsampling::random_fraction:
+      kept = keep_random_fraction(outer.size(), settings.keep_fraction,
+                                  std::uint64_t(settings.seed));
+      break;
+  }
+  ParticleSet out;
+  out.sh_degree = surface.sh_degree;
+  for (Index n : kept) out.append_from(outer, n);
+  for (std::size_t n = 0; n < out.size(); ++n) out.seeded[n] = 0;
+  rep.surface_kept = out.size();
+
+  // Seeds copy SH colour and opacity from their nearest surface Gaussian (the paper).
+  Index next_id = 0;
+  for (Index id : surface.id) next_id = std::max(next_id, Index(id + 1));
+  const double r_iso = settings.isotropic_radius_factor * r;
+  const std::size_t block = 3 * std::size_t(surface.sh_coefficients_per_channel());
+  const std::size_t first = out.size();
+  out.resize(first + seeds.size());
+  std::vector<Index> source(seeds.size());
+  const long n_seeds = long(seeds.size());
 #pragma omp parallel for schedule(static)
-    for (long s = 0; s < n_seeds; ++s) source[s] = tree.nearest_one(seeds[s]).index;
-    for (std::size_t s = 0; s < seeds.size(); ++s) {
-      const std::size_t i = first + s;
-      out.position_m[i] = seeds[s];
-      out.covariance_m2[i] = r_iso * r_iso * Mat3::Identity();  // Sigma0 = r_iso^2 I (the paper)
-      out.opacity[i] = surface.opacity[source[s]];
-      std::copy_n(surface.sh_coefficients.begin() + source[s] * block, block,
-                  out.sh_coefficients.begin() + i * block);
-      if (!surface.deformation.empty()) out.deformation[i] = surface.deformation[source[s]];
-      out.id[i] = next_id + Index(s);
-      out.seeded[i] = 1;
-    }
+  for (long s = 0; s < n_seeds; ++s) source[s] = tree.nearest_one(seeds[s]).index;
+  for (std::size_t s = 0; s < seeds.size(); ++s) {
+    const std::size_t i = first + s;
+    out.position_m[i] = seeds[s];
+    out.covariance_m2[i] = r_iso * r_iso * Mat3::Identity();  // Sigma0 = r_iso^2 I (the paper)
+    out.opacity[i] = surface.opacity[source[s]];
+    std::copy_n(surface.sh_coefficients.begin() + source[s] * block, block,
+                out.sh_coefficients.begin() + i * block);
+    if (!surface.deformation.empty()) out.deformation[i] = surface.deformation[source[s]];
+    out.id[i] = next_id + Index(s);
+    out.seeded[i] = 1;
   }
   rep.seeded = seeds.size();
   if (report != nullptr) *report = rep;

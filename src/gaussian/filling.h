@@ -64,9 +64,11 @@ struct FillReport {
   std::size_t band_nodes = 0;      // smoothed opacity above the threshold
   std::size_t exterior_nodes = 0;  // solid: reached by the flood fill
   std::size_t enclosed_nodes = 0;  // solid: neither band nor exterior (0: the band has a leak)
+  std::size_t buried_dropped = 0;  // solid: trained Gaussians inside the volume, replaced by seeds
 };
 
-// The filled set: the kept surface Gaussians first (input order, trained Sigma, seeded = 0),
+// The filled set: the kept surface Gaussians first (input order, trained Sigma, seeded = 0; in
+// solid mode only those on the outer surface: buried ones are replaced by the seeds),
 // then the seeds (lattice order, z slowest; seeded = 1, Sigma0 = r_iso^2 I, SH and opacity of the
 // nearest input surface Gaussian, id = max input id + 1 + seed number). Velocity, mass and density
 // are zero: the simulation sets them. Deterministic for any thread count.

@@ -94,7 +94,25 @@ SolidInteriorSeeds solid_interior_seeds(const PointKdTree& surface, std::span<co
     if (touches_band) front_nodes.push_back(nodes[n]);
   }
   const PointKdTree front(front_nodes);
-  const std::vector<Vec3> outward = outward_normals(surface, covariance_m2, front);
+  const std::vector<Vec3> all_outward = outward_normals(surface, covariance_m2, front);
+
+  // Buried Gaussians (farther from the exterior than the band reaches) would bound the seeds
+  // from inside with meaningless normals: only the outer ones take part in the depth test.
+  const double outer_reach =
+      parameters.field.neighbor_radius_m + std::sqrt(3.0) * parameters.grid_spacing_m;
+  out.on_outer_surface.assign(surface.size(), 1);
+  std::vector<Vec3> outer_points, outward;
+  for (std::size_t g = 0; g < surface.size(); ++g) {
+    const Vec3& p = surface.point(Index(g));
+    if (front.size() > 0 && front.nearest_one(p).distance_sq_m2 > outer_reach * outer_reach) {
+      out.on_outer_surface[g] = 0;
+      ++out.buried_gaussians;
+      continue;
+    }
+    outer_points.push_back(p);
+    outward.push_back(all_outward[g]);
+  }
+  const PointKdTree outer(outer_points);
 
   // The seed lattice over the same block; its point (a, b, c) belongs to the coarse node nearest
   // to it (odd indices lie on a cell face: rounded up, the same way everywhere).
@@ -121,10 +139,10 @@ SolidInteriorSeeds solid_interior_seeds(const PointKdTree& surface, std::span<co
       const Vec3 x = lattice.point(a, b, c);
       // Depth behind the tangent planes of the nearest Gaussians; the smallest counts, so that a
       // point beside an edge is judged by the face it is outside of.
-      surface.nearest(x, kDepthNeighbors, near);
-      double depth = std::numeric_limits<double>::infinity();
+      outer.nearest(x, kDepthNeighbors, near);
+      double depth = near.empty() ? 0.0 : std::numeric_limits<double>::infinity();
       for (const Neighbor& nb : near)
-        depth = std::min(depth, -(x - surface.point(nb.index)).dot(outward[nb.index]));
+        depth = std::min(depth, -(x - outer.point(nb.index)).dot(outward[nb.index]));
       keep[std::size_t(n)] = depth >= parameters.margin_m ? 1 : 0;
     }
   }

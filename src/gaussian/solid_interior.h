@@ -3,6 +3,7 @@
 // at least a margin behind the tangent planes of their nearest surface Gaussians become seeds
 // (each Gaussian's outward normal: its shortest axis if flat, oriented towards the exterior).
 #pragma once
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -22,6 +23,11 @@ struct SolidInteriorParameters {
 
 struct SolidInteriorSeeds {
   std::vector<Vec3> positions;  // lattice order, z slowest
+  // Per surface Gaussian: 1 if it lies on the outer surface (within the neighbour radius plus one
+  // grid diagonal of the exterior), 0 if it is buried inside the volume (a trained 3DGS scene has
+  // such Gaussians inside objects). Only outer ones bound the seeds.
+  std::vector<std::uint8_t> on_outer_surface;
+  std::size_t buried_gaussians = 0;
   std::size_t grid_nodes = 0;
   std::size_t band_nodes = 0;
   std::size_t exterior_nodes = 0;

@@ -146,6 +146,8 @@ CaseResult run_filling_solid(const CaseOptions&) {
   result.report("donut.surface_kept_voxel", double(fill.surface_kept), "one per 2r cell");
   result.report("donut.band_nodes", double(fill.band_nodes), "4r grid, d > 0.40");
   result.report("donut.enclosed_nodes", double(fill.enclosed_nodes), "flood fill");
+  result.report("donut.buried_gaussians_replaced", double(fill.buried_dropped),
+                "trained Gaussians inside the volume, replaced by seeds");
   result.report("donut.total_particles", double(filled.size()), "surface kept + seeds");
   return result;
 }

@@ -12,3 +12,6 @@ gsph_add_test(filling_cases_test LABEL validation
 gsph_add_test(covariance_dynamic_test LABEL validation
   SOURCES covariance_dynamic_test.cpp
   LIBS gsph_cases gsph_sim)
+gsph_add_test(initial_relaxation_test
+  SOURCES initial_relaxation_test.cpp
+  LIBS gsph_gaussian)
