@@ -65,9 +65,12 @@ TEST(RunDirectory, DivergedRunThrowsAndLeavesValidFiles) {
   const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/diverged";
   std::filesystem::remove_all(dir);
   nlohmann::json effective;
-  // A fluid thrown at 1e4 m/s leaves the container far behind within a step.
-  const CaseSettings settings = load_case(validation::case_file_path("default"),
-                                          {"fluid_blocks.0.velocity_m_s=[10000,0,0]"}, &effective);
+  // A fluid thrown at 1e4 m/s leaves the container (no clamp) far behind within a step.
+  const CaseSettings settings = load_case(
+      validation::case_file_path("default"),
+      {"fluid_blocks=[{\"min_m\":[0,0,0],\"max_m\":[0.1,0.05,0.2],\"velocity_m_s\":[10000,0,0]}]",
+       "boundary.akinci2012.clamp_to_box=false"},
+      &effective);
   Simulation simulation(settings);
   EXPECT_THROW(run_simulation(simulation, effective, {dir, {}, false}), DivergenceError);
   const nlohmann::json summary = io::parse_json_file(dir + "/summary.json");
