@@ -30,6 +30,14 @@ include(CTest)
 include(GoogleTest)
 
 set(GSPH_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The revision recorded in run archives: the commit the build was configured from.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE GSPH_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT GSPH_GIT_REVISION)
+  set(GSPH_GIT_REVISION unknown)
+endif()
+configure_file(src/core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @ONLY)
 foreach(module core sph gaussian render reference io sim app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/CMakeLists.txt)
     add_subdirectory(src/${module})

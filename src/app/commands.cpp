@@ -27,7 +27,8 @@ CommandState& state() {
 void register_commands(CLI::App& cli) {
   CommandState& s = state();
   CLI::App* run = cli.add_subcommand("run", "run a case file; writes the run directory");
-  run->add_option("case", s.run.case_file, "case file (JSON)")->required();
+  run->add_option("case", s.run.case_file, "case file (JSON)");
+  run->add_option("--resume", s.run.resume_dir, "continue an interrupted run directory from its checkpoint");
   run->add_option("-o,--output", s.run.output_dir, "run directory (default: runs/<case name>)");
   run->add_option("--set", s.run.overrides, "override a case value: key.path=value (repeatable)");
   run->add_flag("--quiet", s.run.quiet, "no progress line");
@@ -38,7 +39,9 @@ void register_commands(CLI::App& cli) {
   validate->add_flag("--json", s.validate.json, "one JSON object per case");
   validate->add_option("--report", s.validate.report_dir, "directory for CSV report files");
   CLI::App* info = cli.add_subcommand("info", "summary of a 3DGS .ply or a run archive (run.h5)");
-  info->add_option("file", s.info.file, ".ply or run.h5")->required();
+  info->add_option("file", s.info.file, ".ply or run.h5");
+  info->add_flag("--case-reference", s.info.case_reference,
+                 "print every case-file key with type, default, accepted values and unit");
 }
 
 int run_selected(CLI::App& cli) {

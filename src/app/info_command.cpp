@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <sstream>
 
 #include "core/errors.h"
+#include "io/case_reader.h"
 #include "io/run_archive.h"
+#include "sim/case_settings.h"
 
 namespace gsph::app {
 
@@ -130,11 +133,36 @@ std::string describe_run_archive(const std::string& path) {
   std::ostringstream out;
   out << path << ": run archive\n";
   out << "  version         " << a.project_version << "\n";
+  out << "  libraries       " << a.library_versions << "\n";
+  try {
+    const nlohmann::json c = nlohmann::json::parse(a.case_json);
+    out << "  case            " << c.value("description", std::string("(no description)")) << "\n";
+  } catch (const nlohmann::json::exception&) {
+    out << "  case            (unreadable JSON)\n";
+  }
   out << "  particles       " << a.particle_count << "\n";
   out << "  frames          " << a.frame_times_s.size();
   if (!a.frame_times_s.empty())
     out << " (t = " << a.frame_times_s.front() << " .. " << a.frame_times_s.back() << " s)";
-  out << "\n  stats rows      " << a.stats.rows.size() << "\n";
+  out << "\n  steps           " << a.stats.rows.size() << "\n";
+  // Per-step statistics summary: means and worst values of the table's columns.
+  for (std::size_t c = 0; c < a.stats.columns.size(); ++c) {
+    const std::string& name = a.stats.columns[c];
+    if (name == "step" || a.stats.rows.empty()) continue;
+    double sum = 0, lo = a.stats.rows[0][c], hi = lo;
+    for (const auto& row : a.stats.rows) {
+      sum += row[c];
+      lo = std::min(lo, row[c]);
+      hi = std::max(hi, row[c]);
+    }
+    out << "    " << std::left << std::setw(34) << name << " mean " << std::setw(12)
+        << sum / a.stats.rows.size() << " min " << std::setw(12) << lo << " max " << hi << "\n";
+  }
+  if (!a.convergence_steps.empty()) {
+    out << "  residual histories at steps";
+    for (long step : a.convergence_steps) out << " " << step;
+    out << "\n";
+  }
   out << "  checkpoint      ";
   if (a.has_checkpoint)
     out << "step " << a.checkpoint_step << ", t = " << a.checkpoint_time_s << " s\n";
@@ -144,6 +172,14 @@ std::string describe_run_archive(const std::string& path) {
 }
 
 int run_info(const InfoOptions& options) {
+  if (options.case_reference) {
+    sim::CaseSettings defaults;
+    io::FieldDescriber describer;
+    visit_fields(describer, defaults);
+    std::cout << io::describe_as_markdown(describer.rows());
+    return 0;
+  }
+  if (options.file.empty()) throw InputError("gsph info", "FILE", "a .ply or run.h5 (or --case-reference)", "nothing");
   switch (detect_info_file_kind(options.file)) {
     case InfoFileKind::ply:
       std::cout << format_ply_summary(options.file, summarize_ply(io::read_ply(options.file)));

@@ -12,6 +12,7 @@ namespace gsph::app {
 
 struct InfoOptions {
   std::string file;
+  bool case_reference = false;  // print every case-file key (Markdown) instead of a file summary
 };
 
 enum class InfoFileKind { ply, run_archive };

@@ -3,31 +3,93 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <optional>
+
+#include "app/png_frame_sink.h"
+#include "core/errors.h"
 #include "sim/case_settings.h"
 #include "sim/run_case.h"
+#include "sim/scene_fluid.h"
 #include "sim/simulation.h"
+#include "sim/vtk_frame_sink.h"
 
 namespace gsph::app {
 
+namespace {
+
+std::string case_name_of(const std::string& case_file) {
+  return std::filesystem::path(case_file).stem().string();
+}
+
+// The fluid of the case: its scene's Gaussians (read, prepared, filled) or its fluid blocks.
+sim::Simulation make_simulation(const sim::CaseSettings& settings, const std::string& case_file) {
+  if (settings.scene.ply.empty()) return sim::Simulation(settings);
+  sim::SceneReport report;
+  ParticleSet fluid = sim::scene_fluid(settings.scene, settings.fluid, case_file, &report);
+  std::fprintf(stderr,
+               "scene %s: %zu Gaussians, %zu below opacity %.3g dropped, scaled by %.6g; filling %s: "
+               "%zu surface Gaussians kept, %zu seeded (r = %.4g m)\n",
+               report.ply_path.c_str(), report.gaussians_in_file, report.prepared.dropped_low_opacity,
+               settings.scene.prepare.min_opacity, report.prepared.scale,
+               gaussian::fill_mode_name(settings.scene.filling.mode), report.filled.surface_kept,
+               report.filled.seeded, settings.fluid.particle_radius_m);
+  if (settings.scene.relaxation.enabled)
+    std::fprintf(stderr, "relaxation: %d steps, mean compression %.4g %% -> %.4g %%\n",
+                 report.relaxed.steps, report.relaxed.initial_compression_percent,
+                 report.relaxed.final_compression_percent);
+  return sim::Simulation(settings, std::move(fluid));
+}
+
+}  // namespace
+
 int run_run(const RunCommandOptions& options) {
+  const bool resume = !options.resume_dir.empty();
+  if (resume && !options.case_file.empty())
+    throw InputError("gsph run", "--resume", "no case file (the run directory's case.json is used)",
+                     options.case_file);
+  if (resume && !options.overrides.empty())
+    throw InputError("gsph run", "--set", "no overrides with --resume (the run continues unchanged)",
+                     options.overrides.front());
+  if (!resume && options.case_file.empty())
+    throw InputError("gsph run", "CASE", "a case file, or --resume DIR", "neither");
+  const std::string case_file = resume ? options.resume_dir + "/case.json" : options.case_file;
+  if (resume && !std::filesystem::exists(options.resume_dir + "/run.h5"))
+    throw InputError(options.resume_dir, "--resume", "a run directory with run.h5", "no run.h5 there");
   nlohmann::json effective;
-  const sim::CaseSettings settings = sim::load_case(options.case_file, options.overrides, &effective);
-  const std::string run_dir =
-      options.output_dir.empty()
-          ? "runs/" + std::filesystem::path(options.case_file).stem().string()
-          : options.output_dir;
-  sim::Simulation simulation(settings);
-  // Frame sinks (VTK, HDF5, PNG) are created here from the case's output settings and passed in
-  // run_options.sinks; post-step hooks (covariance update) are appended to
-  // simulation.post_step_hooks before the run starts.
+  sim::CaseSettings settings = sim::load_case(case_file, options.overrides, &effective);
+  // The run directory's case.json must work from there (for --resume): store the scene's path
+  // resolved against the case file it was written in.
+  if (!resume && !settings.scene.ply.empty()) {
+    settings.scene.ply = std::filesystem::absolute(sim::resolve_scene_path(settings.scene.ply, case_file)).string();
+    effective["scene"]["ply"] = settings.scene.ply;
+  }
+  const std::string run_dir = resume ? options.resume_dir
+                              : options.output_dir.empty() ? "runs/" + case_name_of(case_file)
+                                                           : options.output_dir;
+  sim::Simulation simulation = make_simulation(settings, case_file);
+  sim::VtkFrameSink vtk(resume ? case_name_of(options.resume_dir) : case_name_of(case_file),
+                        settings.fluid.rest_density_kg_m3);
   sim::RunOptions run_options;
   run_options.run_dir = run_dir;
+  run_options.sinks = {&vtk};
+  std::optional<PngFrameSink> png;
+  if (settings.render.enabled) {
+    png.emplace(settings.render, std::filesystem::path(case_file).parent_path().string());
+    run_options.sinks.push_back(&*png);
+  }
   run_options.show_progress = !options.quiet;
-  std::fprintf(stderr, "%s: %zu fluid particles, %zu boundary particles -> %s\n",
-               options.case_file.c_str(), simulation.fluid().size(),
-               simulation.boundary() ? simulation.boundary()->size() : 0, run_dir.c_str());
+  run_options.resume = resume;
+  run_options.handle_interrupts = true;
+  std::fprintf(stderr, "%s: %zu fluid particles, %zu boundary particles -> %s%s\n",
+               case_file.c_str(), simulation.fluid().size(),
+               simulation.boundary() ? simulation.boundary()->size() : 0, run_dir.c_str(),
+               resume ? " (resumed)" : "");
   const sim::RunRecord record = sim::run_simulation(simulation, effective, run_options);
   std::printf("%s\n", record.summary.dump(2).c_str());
+  if (record.summary.value("status", "") == "interrupted") {
+    std::fprintf(stderr, "interrupted: %s\n", record.summary.value("message", "").c_str());
+    return kInterruptedExitCode;
+  }
   return 0;
 }
 

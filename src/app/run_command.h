@@ -1,5 +1,6 @@
-// `gsph run CASE.json [-o DIR] [--set key.path=value]...`: loads a case, runs it and writes the
-// run directory (design.md). Bad case files: InputError (exit 2); a diverged run: exit 3.
+// `gsph run CASE.json [-o DIR] [--set key.path=value]...` and `gsph run --resume DIR`: loads a case,
+// runs it and writes the run directory (design.md). Bad case files: InputError (exit 2); a diverged
+// run: exit 3; SIGINT/SIGTERM: a checkpoint is written and the run stops with exit code 130.
 #pragma once
 #include <string>
 #include <vector>
@@ -10,8 +11,12 @@ struct RunCommandOptions {
   std::string case_file;
   std::string output_dir;               // default: runs/<case file stem>
   std::vector<std::string> overrides;   // "key.path=value"
+  std::string resume_dir;               // continue this run directory from its checkpoint
   bool quiet = false;                   // no progress line
 };
+
+// Exit code of an interrupted run (128 + SIGINT, the shell's convention).
+inline constexpr int kInterruptedExitCode = 130;
 
 int run_run(const RunCommandOptions& options);
 

@@ -3,6 +3,7 @@ add_library(gsph_core
   particle_set.cpp
   settings_fields.cpp
   progress.cpp
+  interrupt.cpp
 )
-target_include_directories(gsph_core PUBLIC ${GSPH_SOURCE_DIR}/src)
+target_include_directories(gsph_core PUBLIC ${GSPH_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(gsph_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -10,7 +10,9 @@
 #include "core/types.h"
 #include "gaussian/covariance_update.h"
 #include "reference/direct_density_solve.h"
+#include "render/render_settings.h"
 #include "sim/divergence_guard.h"
+#include "sim/scene_fluid.h"
 #include "sph/boundary_aabb.h"
 #include "sph/boundary_akinci2012.h"
 #include "sph/density_solve.h"
@@ -161,6 +163,8 @@ struct CaseSettings {
   OutputSettings output;
   GuardSettings guard;
   gaussian::CovarianceSettings covariance;  // issue 4: Sigma from the SPH velocity gradient
+  SceneSettings scene;            // a 3DGS scene as the fluid (instead of fluid_blocks)
+  render::RenderSettings render;  // PNG frames of the Gaussians during the run
 };
 
 template <class V>
@@ -175,6 +179,8 @@ void visit_fields(V& v, CaseSettings& s) {
   v.section("output", s.output);
   v.section("guard", s.guard);
   v.section("covariance", s.covariance);
+  v.section("scene", s.scene);
+  v.section("render", s.render);
 }
 
 // Reads a case from JSON (InputError naming `file` and the key on any problem) and checks the

@@ -22,6 +22,10 @@ struct FrameInfo {
 struct RunInfo {
   std::string run_dir;            // the run directory (exists; sinks put their files inside)
   nlohmann::json effective_case;  // the case as run (defaults filled in), also in case.json
+  // A resumed run (gsph run --resume): the checkpoint's time and step; the frames up to it exist
+  // already and the checkpoint state is not handed out again. -1 for a fresh run.
+  double resume_time_s = -1;
+  long resume_step = -1;
 };
 
 // The per-iteration residuals of both solves at one step (the paper's Fig. 4 data).

@@ -13,10 +13,16 @@ struct RunOptions {
   std::string run_dir;              // empty: write no files (sinks still get frames)
   std::vector<FrameSink*> sinks;    // not owned; called in order
   bool show_progress = true;        // progress line on stderr
+  bool write_archive = true;        // run.h5 (+ run_frames/) with a checkpoint at every frame
+  bool resume = false;              // continue from run_dir/run.h5's checkpoint
+  bool handle_interrupts = false;   // SIGINT/SIGTERM: checkpoint, status "interrupted", stop
 };
 
 // Runs until settings().time.end_time_s. On DivergenceError the files and sinks are finished with
-// status "diverged" in summary.json and the error is rethrown (exit code 3).
+// status "diverged" in summary.json and the error is rethrown (exit code 3). With resume, the
+// simulation is restored from the archive's checkpoint first and the run continues bitwise as if
+// it had never stopped. An interrupt (see RunOptions) ends the run early with
+// summary["status"] == "interrupted" after writing a checkpoint.
 RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective_case,
                          const RunOptions& options);
 

@@ -14,7 +14,7 @@ namespace {
 
 using gaussian::CovarianceIntegrator;
 
-// The project's small dam break (cases/default.json): a 0.1 x 0.05 x 0.2 m column in a
+// The project's small dam break (cases/small_dam_break.json): a 0.1 x 0.05 x 0.2 m column in a
 // 0.3 x 0.05 x 0.25 m box with Akinci 2012 walls, r = 5 mm (1000 particles), 0.5 s.
 sim::CaseSettings dam_break() {
   sim::CaseSettings s;

@@ -55,7 +55,7 @@ sim::CaseSettings hydrostatic_tank() {
 }
 
 sim::CaseSettings dam_break() {
-  // The project's small dam break (cases/default.json, covariance_dynamic): a 0.1 x 0.05 x 0.2 m
+  // The project's small dam break (cases/small_dam_break.json, covariance_dynamic): a 0.1 x 0.05 x 0.2 m
   // column in a 0.3 x 0.05 x 0.25 m box with Akinci 2012 walls, 1000 particles; the frame at 0.15 s
   // has a free surface and a front running along the floor (clamped particles).
   sim::CaseSettings s;

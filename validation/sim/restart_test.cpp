@@ -17,11 +17,11 @@
 namespace gsph::sim {
 namespace {
 
-// The default small dam break, coarsened (r = 1 cm), CFL time step (so the restored last dt matters),
+// The small dam break, coarsened (r = 1 cm), CFL time step (so the restored last dt matters),
 // a frame every 10 steps.
 CaseSettings short_dam_break(double end_time_s) {
   nlohmann::json effective;
-  return load_case(std::string(GSPH_SOURCE_DIR) + "/cases/default.json",
+  return load_case(std::string(GSPH_SOURCE_DIR) + "/cases/small_dam_break.json",
                    {"fluid.particle_radius_m=0.01", "time.mode=cfl", "time.end_time_s=" + std::to_string(end_time_s),
                     "output.frame_interval_steps=10"},
                    &effective);
