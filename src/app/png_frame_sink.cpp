@@ -1,6 +1,10 @@
 // PNG frames and the ffmpeg video of a run (see png_frame_sink.h).
 #include "app/png_frame_sink.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -28,6 +32,15 @@ void PngFrameSink::begin(const sim::RunInfo& info) {
   std::error_code error;
   std::filesystem::create_directories(frames_dir_, error);
   if (error) throw InputError(frames_dir_ + ": cannot create the frames directory: " + error.message());
+  if (info.resume_step >= 0) {
+    // A resumed run keeps the PNGs rendered before its checkpoint and numbers on after them;
+    // their times are unknown here, so the video's frame rate comes from the new frames.
+    for (const auto& entry : std::filesystem::directory_iterator(frames_dir_))
+      if (entry.path().extension() == ".png") frame_paths_.push_back(entry.path().string());
+    std::sort(frame_paths_.begin(), frame_paths_.end());
+    frame_times_s_.assign(frame_paths_.size(), std::numeric_limits<double>::quiet_NaN());
+    last_step_ = info.resume_step;
+  }
 }
 
 void PngFrameSink::write_frame(const sim::FrameInfo& frame, const ParticleSet& fluid,
@@ -55,8 +68,11 @@ void PngFrameSink::finish(const sim::RunRecord& /*record*/) {
     video_note_ = "no frames.mp4: fewer than two frames were rendered";
   } else {
     // The simulation's frame rate: rendered frames per simulated second.
-    const double span_s = frame_times_s_.back() - frame_times_s_.front();
-    const double frames_per_s = span_s > 0 ? double(frame_paths_.size() - 1) / span_s : 25.0;
+    std::vector<double> known;
+    for (double t : frame_times_s_)
+      if (std::isfinite(t)) known.push_back(t);
+    const double span_s = known.size() > 1 ? known.back() - known.front() : 0;
+    const double frames_per_s = span_s > 0 ? double(known.size() - 1) / span_s : 25.0;
     const std::string video = (std::filesystem::path(run_dir_) / "frames.mp4").string();
     const std::string failure = encode_video(ffmpeg_, frames_dir_, frames_per_s, video);
     video_note_ = failure.empty() ? video : failure;
