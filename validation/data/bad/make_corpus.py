@@ -153,7 +153,7 @@ put("case_invalid_json.json", '{"fluid": {"particle_radius_m": 0.01,}\n', "run",
 put("case_empty.json", "", "run", "not valid JSON")
 put("case_top_level_array.json", "[1, 2, 3]\n", "run", "a JSON object at the top level")
 put("case_number_overflow.json", '{"fluid": {"particle_radius_m": 1e999}}\n', "run",
-    "particle_radius_m")
+    "number overflow parsing '1e999'")
 
 tf_matrix = [[1, 0, 0, 0], [0, 0, -1, -4], [0, 1, 0, 0], [0, 0, 0, 1]]
 
