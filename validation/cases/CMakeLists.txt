@@ -13,6 +13,9 @@ add_library(gsph_cases
   implicit_pressure.cpp
   filling_shapes.cpp
   filling_solid.cpp
+  initial_density.cpp
+  density_slice_image.cpp
+  filling_ablation.cpp
   covariance_lattice.cpp
   covariance_shear.cpp
   covariance_rotation.cpp
@@ -20,7 +23,7 @@ add_library(gsph_cases
   covariance_dynamic.cpp
 )
 target_include_directories(gsph_cases PUBLIC ${GSPH_SOURCE_DIR})
-target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian gsph_sim)
+target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian gsph_sim gsph_render)
 # The shipped scenes, for the cases that run on the real donut scene.
 target_compile_definitions(gsph_cases PRIVATE GSPH_SCENES_DIR="${GSPH_SOURCE_DIR}/cases/scenes")
 # The shipped case files (cases/*.json) that the fluid validation cases run.

@@ -3,6 +3,7 @@
 #include "validation/cases/covariance_rotation.h"
 #include "validation/cases/covariance_shear.h"
 #include "validation/cases/covariance_stretch.h"
+#include "validation/cases/filling_ablation.h"
 #include "validation/cases/filling_solid.h"
 #include "validation/cases/implicit_pressure.h"
 #include "validation/cases/convergence.h"
@@ -28,6 +29,8 @@ const std::vector<CaseEntry>& all_cases() {
       {"implicit_pressure", "DFSPH density solve vs the assembled system solved by SuiteSparse",
        run_implicit_pressure},
       {"filling_solid", "internal filling of test shapes and the donut scene", run_filling_solid},
+      {"filling_ablation", "no filling / paper / solid / solid+relaxation: density and jitter",
+       run_filling_ablation},
       {"covariance_shear", "Sigma under simple shear: exact integrators, SPH gradient bias",
        run_covariance_shear},
       {"covariance_rotation", "Sigma under rigid rotation: implicit Euler closed form, orders",

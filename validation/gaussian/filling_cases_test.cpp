@@ -1,6 +1,7 @@
 // Runs the internal-filling validation cases (validation/cases/filling_*.cpp) under ctest: every
 // metric within its limit.
 #include "validation/cases/expect_case.h"
+#include "validation/cases/filling_ablation.h"
 #include "validation/cases/filling_solid.h"
 
 namespace gsph::validation {
@@ -9,6 +10,12 @@ namespace {
 TEST(FillingSolid, TestShapesAndDonutFillWithinLimits) {
   const CaseResult result = run_filling_solid(CaseOptions{build_report_dir()});
   write_metrics_csv(result, build_report_dir() + "/filling_solid.csv");
+  expect_all_metrics_pass(result);
+}
+
+TEST(FillingAblation, SolidStartsAtRestDensityAndJittersLessThanNoFilling) {
+  const CaseResult result = run_filling_ablation(CaseOptions{build_report_dir()});
+  write_metrics_csv(result, build_report_dir() + "/filling_ablation_metrics.csv");
   expect_all_metrics_pass(result);
 }
 
