@@ -19,6 +19,7 @@ endfunction()
 
 add_subdirectory(cases)
 add_subdirectory(paraview)
+add_subdirectory(fuzz)
 foreach(module core sph gaussian render reference io sim app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
