@@ -43,8 +43,8 @@ TEST(RunDirectory, WritesCaseStatsHistoriesSummaryAndFrames) {
   const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/run_directory";
   std::filesystem::remove_all(dir);
   nlohmann::json effective;
-  const CaseSettings settings = load_case(validation::case_file_path("default"),
-                                          {"time.end_time_s=0.05", "output.residual_history_step=3",
+  const CaseSettings settings = load_case(validation::case_file_path("dam_break"),
+                                          {"time.end_time_s=0.02", "output.residual_history_step=3",
                                            "output.frame_interval_steps=10"},
                                           &effective);
   Simulation simulation(settings);
@@ -67,16 +67,17 @@ TEST(RunDirectory, DivergedRunThrowsAndLeavesValidFiles) {
   nlohmann::json effective;
   // A fluid thrown at 1e4 m/s leaves the container (no clamp) far behind within a step.
   const CaseSettings settings = load_case(
-      validation::case_file_path("default"),
-      {"fluid_blocks=[{\"min_m\":[0,0,0],\"max_m\":[0.1,0.05,0.2],\"velocity_m_s\":[10000,0,0]}]",
-       "boundary.akinci2012.clamp_to_box=false"},
+      validation::case_file_path("dam_break"),
+      {"fluid_blocks=[{\"min_m\":[0,0,0],\"max_m\":[0.05715,0.01143,0.1143],\"velocity_m_s\":[10000,0,0]}]",
+       "boundary.akinci2012.clamp_to_box=false", "time.mode=fixed"},
       &effective);
   Simulation simulation(settings);
   EXPECT_THROW(run_simulation(simulation, effective, {dir, {}, false}), DivergenceError);
   const nlohmann::json summary = io::parse_json_file(dir + "/summary.json");
   EXPECT_EQ(summary["status"], "diverged");
   EXPECT_NE(summary["message"].get<std::string>().find("particle"), std::string::npos);
-  EXPECT_EQ(count_lines(read_text(dir + "/stats.csv")), simulation.step_count() + 1);
+  // Header + one row per completed step; the diverged step (counted in step_count) has no row.
+  EXPECT_EQ(count_lines(read_text(dir + "/stats.csv")), simulation.step_count());
 }
 
 }  // namespace
