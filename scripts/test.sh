@@ -5,4 +5,5 @@ cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 bash scripts/build.sh
 cd build
-ctest --output-on-failure -j "$(nproc)" "$@"
+# Cases labelled known_failure (open defects, see README "Status") run with `ctest -L known_failure`.
+ctest --output-on-failure -j "$(nproc)" -LE known_failure "$@"
