@@ -1,7 +1,9 @@
 // The `gsph` command: run | fill | render | validate | info (design.md's command-line contract).
-// Exit codes: 0 ok, 1 a validation failed, 2 bad input or usage, 3 the simulation diverged.
+// Exit codes: 0 ok, 1 a validation failed, 2 bad input or usage, 3 the simulation diverged,
+// 130 interrupted (checkpoint written), 70 an internal error (a bug).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <new>
 
 #include "app/commands.h"
 #include "core/errors.h"
@@ -22,5 +24,11 @@ int main(int argc, char** argv) {
   } catch (const gsph::DivergenceError& e) {
     std::cerr << "diverged: " << e.what() << std::endl;
     return 3;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "error: out of memory (the input asks for more than this machine holds)" << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << std::endl;
+    return 70;  // EX_SOFTWARE: a bug, not bad input
   }
 }

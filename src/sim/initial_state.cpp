@@ -1,6 +1,10 @@
 #include "sim/initial_state.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "core/errors.h"
 #include <random>
 
 namespace gsph::sim {
@@ -9,6 +13,18 @@ ParticleSet make_fluid_blocks(const CaseSettings& settings) {
   const double r = settings.fluid.particle_radius_m;
   const double spacing = 2 * r;
   std::vector<Vec3> positions, velocities;
+  // Count before allocating: a radius typo must be an error, not an out-of-memory abort.
+  double total = 0;
+  for (const FluidBlockSettings& block : settings.fluid_blocks) {
+    double n = 1;
+    for (int d = 0; d < 3; ++d) n *= std::max(0.0, std::floor((block.max_m[d] - block.min_m[d]) / spacing + 1e-9));
+    total += n;
+  }
+  constexpr double kMaxParticles = 2e9;  // particle indices are 32-bit (core/types.h)
+  if (total > kMaxParticles)
+    throw InputError("case", "fluid_blocks / fluid.particle_radius_m",
+                     "at most 2e9 particles (32-bit indices; about 1.5 kB of memory each)",
+                     std::to_string(static_cast<long long>(total)) + " particles");
   for (const FluidBlockSettings& block : settings.fluid_blocks) {
     std::mt19937 rng(static_cast<std::uint32_t>(block.seed));
     std::uniform_real_distribution<double> unit(-1.0, 1.0);

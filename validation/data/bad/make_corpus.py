@@ -137,6 +137,8 @@ case("case_wrong_type.json", lambda c: c["fluid"].update(particle_radius_m="0.01
 case("case_negative_radius.json", lambda c: c["fluid"].update(particle_radius_m=-0.01),
      "\"fluid.particle_radius_m\"")
 case("case_zero_time_step.json", lambda c: c["time"].update(dt_s=0), "\"time.dt_s\"")
+case("case_too_many_particles.json", lambda c: c["fluid"].update(particle_radius_m=1e-6),
+     "at most 2e9 particles")
 case("case_out_of_range.json", lambda c: c["fluid"].update(support_radius_factor=100),
      "\"fluid.support_radius_factor\"")
 case("case_bad_choice.json", lambda c: c["fluid"].update(kernel="gaussian"), "\"fluid.kernel\"")
