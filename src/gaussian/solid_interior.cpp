@@ -137,6 +137,8 @@ SolidInteriorSeeds solid_interior_seeds(const PointKdTree& surface, std::span<co
       const int i = node_of(a), j = node_of(b), k = node_of(c);
       if (!grid.contains(i, j, k) || region[grid.linear(i, j, k)] == NodeRegion::exterior) continue;
       const Vec3 x = lattice.point(a, b, c);
+      // Outside the surface's bounding box a point is outside the surface, whatever the normals say.
+      if ((x.array() < box_min_m.array()).any() || (x.array() > box_max_m.array()).any()) continue;
       // Depth behind the tangent planes of the nearest Gaussians; the smallest counts, so that a
       // point beside an edge is judged by the face it is outside of.
       outer.nearest(x, kDepthNeighbors, near);
