@@ -3,6 +3,7 @@ add_library(gsph_cases
   case_result.cpp
   registry.cpp
   kernel_moments.cpp
+  small_dam_break.cpp
   case_files.cpp
   hydrostatic.cpp
   dam_break.cpp

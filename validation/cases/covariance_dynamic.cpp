@@ -7,6 +7,7 @@
 #include "gaussian/velocity_gradient.h"
 #include "io/atomic_file.h"
 #include "sim/simulation.h"
+#include "validation/cases/small_dam_break.h"
 
 namespace gsph::validation {
 
@@ -14,23 +15,11 @@ namespace {
 
 using gaussian::CovarianceIntegrator;
 
-// The project's small dam break (cases/small_dam_break.json): a 0.1 x 0.05 x 0.2 m column in a
-// 0.3 x 0.05 x 0.25 m box with Akinci 2012 walls, r = 5 mm (1000 particles), 0.5 s.
+// The small dam break for 0.5 s, without the run's own covariance hook.
 sim::CaseSettings dam_break() {
-  sim::CaseSettings s;
+  sim::CaseSettings s = small_dam_break_case();
   s.description = "covariance_dynamic: small dam break driving the covariance update";
-  s.fluid.particle_radius_m = 0.005;
-  s.time.step.mode = sph::TimeStepMode::cfl;
-  s.time.step.dt_s = 1e-3;
-  s.time.step.max_dt_s = 2e-3;
   s.time.end_time_s = 0.5;
-  s.boundary.model = sim::BoundaryModel::akinci2012;
-  s.boundary.box_min_m = Vec3::Zero();
-  s.boundary.box_max_m = Vec3(0.3, 0.05, 0.25);
-  sim::FluidBlockSettings block;
-  block.min_m = Vec3::Zero();
-  block.max_m = Vec3(0.1, 0.05, 0.2);
-  s.fluid_blocks = {block};
   s.covariance.enabled = false;  // this case runs the three integrators itself, below
   return s;
 }

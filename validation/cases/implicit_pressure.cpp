@@ -11,6 +11,7 @@
 #include "sph/density_solve.h"
 #include "sph/pressure_update.h"
 #include "validation/cases/density_solve_capture.h"
+#include "validation/cases/small_dam_break.h"
 
 namespace gsph::validation {
 
@@ -55,20 +56,9 @@ sim::CaseSettings hydrostatic_tank() {
 }
 
 sim::CaseSettings dam_break() {
-  // The project's small dam break (cases/small_dam_break.json, covariance_dynamic): a 0.1 x 0.05 x 0.2 m
-  // column in a 0.3 x 0.05 x 0.25 m box with Akinci 2012 walls, 1000 particles; the frame at 0.15 s
-  // has a free surface and a front running along the floor (clamped particles).
-  sim::CaseSettings s;
-  s.fluid.particle_radius_m = 0.005;
-  s.time.step.mode = sph::TimeStepMode::cfl;
-  s.time.step.dt_s = 1e-3;
-  s.time.step.max_dt_s = 2e-3;
-  s.boundary.model = sim::BoundaryModel::akinci2012;
-  s.boundary.box_min_m = Vec3::Zero();
-  s.boundary.box_max_m = Vec3(0.3, 0.05, 0.25);
-  sim::FluidBlockSettings block;
-  block.max_m = Vec3(0.1, 0.05, 0.2);
-  s.fluid_blocks = {block};
+  // The small dam break; the frame at 0.15 s has a free surface and a front running along the
+  // floor (clamped particles).
+  sim::CaseSettings s = small_dam_break_case();
   s.time.end_time_s = 0.15;
   return s;
 }
