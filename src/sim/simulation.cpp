@@ -70,7 +70,7 @@ const StepStats& Simulation::step() {
   if (b.model == BoundaryModel::aabb)
     sph::apply_aabb_boundary(fluid_, b.box_min_m, b.box_max_m, r, b.aabb);
   if (b.model == BoundaryModel::akinci2012 && b.akinci2012.clamp_to_box)
-    sph::apply_aabb_boundary(fluid_, b.box_min_m, b.box_max_m, r, sph::AabbBoundarySettings{});
+    sph::apply_aabb_boundary(fluid_, b.box_min_m, b.box_max_m, 0.0, sph::AabbBoundarySettings{});
   // New positions: neighbours, densities, factors (BK17 Algorithm 1, lines 9-11), then the
   // divergence-free solve gives the step's final velocities (line 12).
   refresh_geometry();

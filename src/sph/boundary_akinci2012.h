@@ -25,6 +25,9 @@ struct AkinciBoundarySettings {
   // Also clamp particles into the container (boundary_aabb, restitution 0): the cubic spline's
   // gradient vanishes as r -> 0, so a fast particle pressed into a wall can tunnel through the
   // boundary particles (seen in the dam break's back corner); the clamp keeps it in the tank.
+  // It acts at the wall faces, not r inside them: a fluid particle at rest sits closer than r to
+  // the first layer (where its density reaches rho0), and a clamp the solver cannot see would
+  // hold the column up (measured: 0.33 % mean compression of a resting column with a clamp at r).
   bool clamp_to_box = true;
 };
 

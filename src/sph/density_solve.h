@@ -18,13 +18,21 @@ namespace gsph::sph {
 // omega = 1 (BK17) amplifies that mode by 1.8 per iteration: harmless for the 2-5 iterations of
 // a typical step, an explosion when a hard step takes 100. omega = 0.5 (the weight IISPH uses,
 // Ihmsen et al. 2014) bounds every mode's factor by max(|1 - 0.5 * 2.8|, ...) = 0.41 at h = 4r.
+// That holds for the linear (projected) update. The compression-only update (the default, as the
+// reference implementation) is stable at omega = 1: an oscillating mode raises only the particles
+// it compresses, so its increments never change sign. Measured on the hydrostatic column
+// (cases/hydrostatic.json, 1.5 s): projected omega = 0.5 leaves it sloshing (rms speed 0.031 m/s
+// at the end, mean density swinging by 0.9 %), projected omega = 0.7 and 1 explode in the first
+// steps, compression-only omega = 1 with a 0.5 warm start ends at rms 0.0055 m/s.
 struct DensitySolveSettings {
   double max_density_error_percent = 0.01;  // average, of rho0: SPlisHSPlasH's default and the
                                             // paper's "termination < 1e-2" (percent)
   int min_iterations = 2;    // SPlisHSPlasH default (BK17 Algorithm 3: "l < 2")
   int max_iterations = 100;  // SPlisHSPlasH default
-  double warm_start_factor = 1.0;  // multiplies last step's stiffness sum (BK17 Sec. 4.3); 0 = off
-  double relaxation = 0.5;  // Jacobi weight omega on each iteration's stiffness, see below
+  double warm_start_factor = 0.5;  // of last step's stiffness sum (BK17 Sec. 4.3 and the reference
+                                   // implementation's 0.5); 0 = off
+  double relaxation = 1.0;  // Jacobi weight omega on each iteration's stiffness, see below
+  JacobiUpdate update = JacobiUpdate::compression_only;
 };
 
 template <class V>
@@ -35,6 +43,9 @@ void visit_fields(V& v, DensitySolveSettings& s) {
   v.integer("max_iterations", s.max_iterations, Range::closed(1, 1e6), "iterations");
   v.number("warm_start_factor", s.warm_start_factor, Range::closed(0, 1), "of last step's sum");
   v.number("relaxation", s.relaxation, Range::open_closed(0, 1), "Jacobi weight omega");
+  v.choice("update", s.update,
+           {{"compression_only", JacobiUpdate::compression_only}, {"projected", JacobiUpdate::projected}},
+           "stiffness update rule (sph/jacobi_update.h)");
 }
 
 // Reads x, v (the predicted v*), m, rho, factor and particles.kappa_density (last step's stiffness

@@ -6,6 +6,7 @@
 
 #include "core/particle_set.h"
 #include "core/settings_fields.h"
+#include "sph/jacobi_update.h"
 #include "sph/pair_kernels.h"
 #include "sph/solve_report.h"
 
@@ -18,12 +19,13 @@ struct DivergenceSolveSettings {
   int min_iterations = 1;    // SPlisHSPlasH's divergence loop runs at least once
   int max_iterations = 100;  // SPlisHSPlasH default
   // Multiplies the last step's accumulated stiffness before it is applied as the initial guess
-  // (BK17 Sec. 4.3 uses the full sum: 1); 0 switches the warm start off.
-  double warm_start_factor = 1.0;
+  // (the reference implementation uses 0.5 of it, on compressing particles); 0 switches it off.
+  double warm_start_factor = 0.5;
   // Particles with fewer neighbours (fluid + boundary) get no divergence source: near-isolated
   // particles at a splash have no meaningful divergence (SPlisHSPlasH uses 20 in 3D).
   int min_neighbors = 20;
-  double relaxation = 0.5;  // Jacobi weight omega, as for the density solve (density_solve.h)
+  double relaxation = 1.0;  // Jacobi weight omega, as for the density solve (density_solve.h)
+  JacobiUpdate update = JacobiUpdate::compression_only;
 };
 
 template <class V>
@@ -36,6 +38,9 @@ void visit_fields(V& v, DivergenceSolveSettings& s) {
   v.number("warm_start_factor", s.warm_start_factor, Range::closed(0, 1), "of last step's sum");
   v.integer("min_neighbors", s.min_neighbors, Range::closed(0, 1000), "neighbours");
   v.number("relaxation", s.relaxation, Range::open_closed(0, 1), "Jacobi weight omega");
+  v.choice("update", s.update,
+           {{"compression_only", JacobiUpdate::compression_only}, {"projected", JacobiUpdate::projected}},
+           "stiffness update rule (sph/jacobi_update.h)");
 }
 
 // Per-particle work arrays of a solve, kept between steps to avoid reallocation.

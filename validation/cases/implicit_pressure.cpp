@@ -110,11 +110,16 @@ struct IterativeRun {
 };
 
 // DFSPH's density solve (the project's code, unchanged) from q = 0 (warm start off, so that the
-// result depends only on the tolerance), on a copy of the captured inputs.
+// result depends only on the tolerance), on a copy of the captured inputs. It runs the projected
+// update (sph/jacobi_update.h) with omega = 0.5: that iteration converges to the solution of the
+// complementarity problem the direct solve answers, while the compression-only update (the
+// default) never lowers a stiffness and stops at a point where over-pushed particles expand.
 IterativeRun run_iterative(const CapturedDensitySolve& c, double tolerance_percent) {
   ParticleSet fluid = c.fluid;
   std::fill(fluid.kappa_density.begin(), fluid.kappa_density.end(), 0.0);
   sph::DensitySolveSettings settings;
+  settings.update = sph::JacobiUpdate::projected;
+  settings.relaxation = 0.5;  // below 2 / lambda_max(D^-1 A) = 2 / 2.8 (density_solve.h)
   settings.max_density_error_percent = tolerance_percent;
   settings.max_iterations = 10000000;  // "raised as far as needed": every run here converges
   settings.warm_start_factor = 0;
