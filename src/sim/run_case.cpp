@@ -52,6 +52,16 @@ nlohmann::json make_summary(const Simulation& simulation, const RunRecord& recor
   s["max_cfl_number"] = max_cfl;
   s["particle_steps_per_s"] =
       wall_s > 0 ? static_cast<double>(simulation.fluid().size()) * simulation.step_count() / wall_s : 0;
+  // Wall seconds per stage of the steps this process took (a resumed run counts its own part).
+  const StageWallTimes& t = simulation.stage_wall_times();
+  s["stage_wall_time_s"] = {{"neighbor_search", t.neighbor_search_s},
+                            {"density_and_factor", t.density_and_factor_s},
+                            {"non_pressure_forces", t.non_pressure_forces_s},
+                            {"density_solve", t.density_solve_s},
+                            {"advect", t.advect_s},
+                            {"divergence_solve", t.divergence_solve_s},
+                            {"post_step_hooks", t.post_step_hooks_s},
+                            {"other", t.other_s}};
   return s;
 }
 

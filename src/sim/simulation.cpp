@@ -1,5 +1,7 @@
 #include "sim/simulation.h"
 
+#include <chrono>
+
 #include "core/errors.h"
 
 #include "sim/covariance_hook.h"
@@ -13,6 +15,21 @@
 #include "sph/time_step.h"
 
 namespace gsph::sim {
+
+namespace {
+// Adds the wall time since the previous lap to a stage's total.
+class StageClock {
+ public:
+  void lap(double& stage_total_s) {
+    const auto now = std::chrono::steady_clock::now();
+    stage_total_s += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+}  // namespace
 
 Simulation::Simulation(const CaseSettings& settings)
     : Simulation(settings, make_fluid_blocks(settings)) {}
@@ -51,6 +68,7 @@ const StepStats& Simulation::step() {
   // BK17 Algorithm 1: neighbours, densities and factors of the current positions exist already
   // (computed at the end of the previous step, or here for the first step / after a restore).
   if (!geometry_valid_) refresh_geometry();
+  StageClock clock;
   const sph::StepPairs pairs{neighbors_, pairs_, boundary_.mass_kg};
   sph::compute_non_pressure_accelerations(fluid_, pairs, settings_.gravity_m_s2,
                                           fluid.kinematic_viscosity_m2_s, kernel_.support_radius_m(),
@@ -58,24 +76,30 @@ const StepStats& Simulation::step() {
   const double dt = sph::choose_time_step(settings_.time.step, fluid_, accel_, previous_dt_s_, r);
   sph::predict_velocities(fluid_, accel_, dt);
   sph::apply_xsph(fluid_, pairs, fluid.xsph_factor, xsph_scratch_);
+  clock.lap(stage_times_.non_pressure_forces_s);
   for (const PreDensitySolveHook& hook : pre_density_solve_hooks)
     hook({fluid_, pairs, factor_, dt, step_ + 1});
+  clock.lap(stage_times_.other_s);
   if (settings_.solver.pressure == PressureSolver::direct)
     stats.density = reference::solve_density_direct(fluid_, pairs, dt, rho0, settings_.solver.direct);
   else
     stats.density = sph::solve_density(fluid_, pairs, factor_, dt, rho0, settings_.solver.density,
                                        scratch_);
+  clock.lap(stage_times_.density_solve_s);
   sph::advect_positions(fluid_, dt);
   const BoundarySettings& b = settings_.boundary;
   if (b.model == BoundaryModel::aabb)
     sph::apply_aabb_boundary(fluid_, b.box_min_m, b.box_max_m, r, b.aabb);
   if (b.model == BoundaryModel::akinci2012 && b.akinci2012.clamp_to_box)
     sph::apply_aabb_boundary(fluid_, b.box_min_m, b.box_max_m, 0.0, sph::AabbBoundarySettings{});
+  clock.lap(stage_times_.advect_s);
   // New positions: neighbours, densities, factors (BK17 Algorithm 1, lines 9-11), then the
   // divergence-free solve gives the step's final velocities (line 12).
   refresh_geometry();
+  clock = StageClock{};
   stats.divergence = sph::solve_divergence(fluid_, pairs, factor_, dt, rho0,
                                            settings_.solver.divergence, scratch_);
+  clock.lap(stage_times_.divergence_solve_s);
   sph::pressure_of_step(fluid_);
 
   ++step_;
@@ -95,17 +119,22 @@ const StepStats& Simulation::step() {
                    stats.divergence,
                    {settings_.solver.divergence.max_iterations,
                     settings_.solver.divergence.max_divergence_error_percent});
+  clock.lap(stage_times_.other_s);
   const PostStepContext context{fluid_, neighbors_, pairs_, kernel_, dt, step_, time_s_};
   for (const PostStepHook& hook : post_step_hooks) hook(context);
+  clock.lap(stage_times_.post_step_hooks_s);
   return last_;
 }
 
 void Simulation::refresh_geometry() {
+  StageClock clock;
   sph::update_neighbors(neighbors_, fluid_.position_m, boundary_.size() > 0 ? &boundary_.grid : nullptr,
                         boundary_.position_m, kernel_.support_radius_m());
   sph::compute_pair_kernels(pairs_, kernel_, fluid_.position_m, boundary_.position_m, neighbors_);
+  clock.lap(stage_times_.neighbor_search_s);
   const sph::StepPairs pairs{neighbors_, pairs_, boundary_.mass_kg};
   sph::compute_density_and_factor(fluid_, pairs, kernel_, factor_);  // BK17 Eq. 11
+  clock.lap(stage_times_.density_and_factor_s);
   geometry_valid_ = true;
 }
 

@@ -46,6 +46,19 @@ struct DensitySolveContext {
 
 using PreDensitySolveHook = std::function<void(const DensitySolveContext&)>;
 
+// Wall time of each stage of the step, summed over the steps taken by this object (not part of
+// the state: a resumed run counts from zero). Only reported (summary.json), never compared.
+struct StageWallTimes {
+  double neighbor_search_s = 0;     // grid, neighbour lists, pair kernels (and spatial reordering)
+  double density_and_factor_s = 0;  // densities and DFSPH factors (BK17 Eq. 11)
+  double non_pressure_forces_s = 0; // viscosity, time step, velocity prediction, XSPH
+  double density_solve_s = 0;
+  double advect_s = 0;              // advection and boundary clamp
+  double divergence_solve_s = 0;
+  double post_step_hooks_s = 0;     // the Gaussian covariance update and other post-step hooks
+  double other_s = 0;               // pressure, statistics, guard, pre-density-solve hooks
+};
+
 // Everything a step depends on besides the case: restoring it continues a run bitwise identically.
 struct SimulationState {
   ParticleSet fluid;
@@ -85,6 +98,7 @@ class Simulation {
   // The DFSPH factors of the last step ([n], factor_i = alpha_i / rho_i, see density_and_factor.h).
   const std::vector<double>& factors() const { return factor_; }
   const sph::Neighborhood& neighbors() const { return neighbors_; }
+  const StageWallTimes& stage_wall_times() const { return stage_times_; }
 
   // Called in order after every step's advection and boundary handling.
   std::vector<PostStepHook> post_step_hooks;
@@ -108,6 +122,7 @@ class Simulation {
   sph::SolveScratch scratch_;
   GuardState guard_;
   StepStats last_;
+  StageWallTimes stage_times_;
   double time_s_ = 0;
   double previous_dt_s_ = 0;
   long step_ = 0;
