@@ -93,6 +93,13 @@ const StepStats& Simulation::step() {
   if (b.model == BoundaryModel::akinci2012 && b.akinci2012.clamp_to_box)
     sph::apply_aabb_boundary(fluid_, b.box_min_m, b.box_max_m, 0.0, sph::AabbBoundarySettings{});
   clock.lap(stage_times_.advect_s);
+  if (spatial_reorder_interval_steps > 0 && (step_ + 1) % spatial_reorder_interval_steps == 0) {
+    // The grid's cell order: neighbours then sit in a few contiguous index ranges, and each
+    // candidate run of the search is already sorted by index.
+    neighbors_.fluid_grid.build(fluid_.position_m, kernel_.support_radius_m());
+    fluid_.permute(neighbors_.fluid_grid.sorted_indices());
+  }
+  clock.lap(stage_times_.neighbor_search_s);
   // New positions: neighbours, densities, factors (BK17 Algorithm 1, lines 9-11), then the
   // divergence-free solve gives the step's final velocities (line 12).
   refresh_geometry();

@@ -100,6 +100,12 @@ class Simulation {
   const sph::Neighborhood& neighbors() const { return neighbors_; }
   const StageWallTimes& stage_wall_times() const { return stage_times_; }
 
+  // Every this many steps the fluid is reordered into the order of its neighbour grid's cells
+  // (ParticleSet::permute, right after advection), so that neighbours sit close in memory; 0 = never.
+  // Particles keep their `id`; per-particle data kept outside `fluid()` across steps must follow
+  // the reordering or switch it off. 20 steps: a particle moves at most 0.4 (2r) per CFL step.
+  int spatial_reorder_interval_steps = 20;
+
   // Called in order after every step's advection and boundary handling.
   std::vector<PostStepHook> post_step_hooks;
   // Called in order right before every step's constant-density solve.

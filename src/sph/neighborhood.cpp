@@ -1,68 +1,147 @@
 #include "sph/neighborhood.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "core/errors.h"
 
 namespace gsph::sph {
 
+namespace {
+// A dense grid is used while it has at most this many cells per point (beyond, e.g. with a far
+// outlier stretching the bounding box, the hash keeps memory proportional to the points).
+constexpr double kMaxDenseCellsPerPoint = 4;
+constexpr double kMinDenseCells = 4096;
+
+// Insertion sort: linear for the candidate lists of particles stored in grid order (each run of
+// cells then holds increasing indices), and no worse than a general sort for ~30 elements.
+void sort_nearly_sorted(Index* begin, Index* end) {
+  for (Index* p = begin + 1; p < end; ++p) {
+    const Index v = *p;
+    Index* q = p;
+    for (; q > begin && *(q - 1) > v; --q) *q = *(q - 1);
+    *q = v;
+  }
+}
+}  // namespace
+
 void UniformGrid::build(std::span<const Vec3> points, double cell_size_m) {
   GSPH_CHECK(cell_size_m > 0, "cell size is the support radius, validated positive");
+  GSPH_CHECK(points.size() < std::numeric_limits<Index>::max(), "indices are 32-bit (core/types.h)");
   cell_size_ = cell_size_m;
-  // About two buckets per point keeps collisions rare; at least one bucket.
-  bucket_count_ = std::max<std::size_t>(1, 2 * points.size() + 1);
-  std::vector<std::size_t> bucket(points.size());
+  const std::size_t n = points.size();
+  std::int64_t lo[3] = {0, 0, 0}, hi[3] = {-1, -1, -1};
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      const std::int64_t c = cell_coordinate(points[i][d]);
+      lo[d] = i == 0 ? c : std::min(lo[d], c);
+      hi[d] = i == 0 ? c : std::max(hi[d], c);
+    }
+  double dense_cells = 1;
+  for (int d = 0; d < 3; ++d) dense_cells *= static_cast<double>(hi[d] - lo[d] + 1);
+  dense_ = n > 0 && dense_cells <= std::max(kMinDenseCells, kMaxDenseCellsPerPoint * static_cast<double>(n));
+  if (dense_) {
+    for (int d = 0; d < 3; ++d) {
+      cell_min_[d] = lo[d];
+      cell_count_[d] = hi[d] - lo[d] + 1;
+    }
+    bucket_count_ = static_cast<std::size_t>(dense_cells);
+  } else {
+    // About two buckets per point keeps collisions rare; at least one bucket.
+    bucket_count_ = std::max<std::size_t>(1, 2 * n + 1);
+  }
+  point_bucket_.resize(n);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = points[i];
-    bucket[i] = bucket_of(static_cast<std::int64_t>(std::floor(x.x() / cell_size_)),
-                          static_cast<std::int64_t>(std::floor(x.y() / cell_size_)),
-                          static_cast<std::int64_t>(std::floor(x.z() / cell_size_)));
+    const std::int64_t cx = cell_coordinate(x.x()), cy = cell_coordinate(x.y()),
+                       cz = cell_coordinate(x.z());
+    point_bucket_[i] = static_cast<std::uint32_t>(
+        dense_ ? static_cast<std::size_t>(((cz - cell_min_[2]) * cell_count_[1] + (cy - cell_min_[1])) *
+                                              cell_count_[0] + (cx - cell_min_[0]))
+               : bucket_of(cx, cy, cz));
   }
   bucket_start_.assign(bucket_count_ + 1, 0);
-  for (std::size_t b : bucket) ++bucket_start_[b + 1];
+  for (std::uint32_t b : point_bucket_) ++bucket_start_[b + 1];
   std::partial_sum(bucket_start_.begin(), bucket_start_.end(), bucket_start_.begin());
-  std::vector<Index> cursor(bucket_start_.begin(), bucket_start_.end() - 1);
-  sorted_points_.resize(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-    sorted_points_[cursor[bucket[i]]++] = static_cast<Index>(i);
+  sorted_points_.resize(n);
+  sorted_positions_.resize(n);
+  // Placing in index order keeps each bucket sorted by index; the cursor is the bucket start,
+  // moved on and restored afterwards (bucket_start_[b] ends at the start of bucket b + 1).
+  for (std::size_t i = 0; i < n; ++i) sorted_points_[bucket_start_[point_bucket_[i]]++] = static_cast<Index>(i);
+  for (std::size_t b = bucket_count_; b > 0; --b) bucket_start_[b] = bucket_start_[b - 1];
+  bucket_start_[0] = 0;
+#pragma omp parallel for schedule(static)
+  for (std::size_t s = 0; s < n; ++s) sorted_positions_[s] = points[sorted_points_[s]];
 }
 
 NeighborList find_neighbors(const UniformGrid& grid, std::span<const Vec3> grid_points,
                             std::span<const Vec3> queries, double radius_m,
                             bool exclude_same_index) {
+  GSPH_CHECK(grid_points.size() == grid.point_count(), "the grid was built from grid_points");
+  NeighborList list;
+  NeighborSearchScratch scratch;
+  find_neighbors(list, scratch, grid, queries, radius_m, exclude_same_index);
+  return list;
+}
+
+void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const UniformGrid& grid,
+                    std::span<const Vec3> queries, double radius_m, bool exclude_same_index) {
   GSPH_CHECK(radius_m <= grid.cell_size_m() * (1 + 1e-12),
              "the 27-cell stencil covers only radii up to the cell size");
   const double radius2 = radius_m * radius_m;
   const std::size_t n = queries.size();
-  NeighborList list;
-  list.offsets.assign(n + 1, 0);
-  auto visit = [&](std::size_t i, auto&& emit) {
-    const Vec3& xi = queries[i];
-    grid.for_each_candidate(xi, [&](Index j) {
-      if (exclude_same_index && j == i) return;
-      if ((xi - grid_points[j]).squaredNorm() < radius2) emit(j);
-    });
-  };
-  // Two passes (count, then fill) keep the list order independent of the thread count.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Index count = 0;
-    visit(i, [&](Index) { ++count; });
-    list.offsets[i + 1] = count;
+  const std::span<const Index> grid_index = grid.sorted_indices();
+  const std::span<const Vec3> grid_position = grid.sorted_positions();
+  list.offsets.resize(n + 1);
+  list.offsets[0] = 0;
+  // One pass: each thread fills the lists of its static block of queries into its own buffer
+  // (counts into offsets), then the blocks are copied into place in block order. Each list is
+  // sorted by index, so the result is independent of the thread count and the grid layout.
+#pragma omp parallel
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+    scratch.thread_indices.resize(std::max(scratch.thread_indices.size(), threads));
+    const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
+    std::vector<Index>& out = scratch.thread_indices[t];
+    out.clear();
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec3 xi = queries[i];
+      const std::size_t first = out.size();
+      grid.for_each_candidate_run(xi, [&](Index run_begin, Index run_end) {
+        for (Index s = run_begin; s < run_end; ++s) {
+          const Vec3 d = xi - grid_position[s];
+          if (d.squaredNorm() < radius2) out.push_back(grid_index[s]);
+        }
+      });
+      if (exclude_same_index) {
+        const auto self = std::find(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                                    static_cast<Index>(i));
+        if (self != out.end()) out.erase(self);
+      }
+      sort_nearly_sorted(out.data() + first, out.data() + out.size());
+      list.offsets[i + 1] = static_cast<Index>(out.size() - first);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      std::uint64_t total = 0;
+      for (std::size_t i = 0; i < n; ++i) {
+        total += list.offsets[i + 1];
+        list.offsets[i + 1] = static_cast<Index>(total);
+      }
+      // About 35 pairs per particle at h = 4r: the limit is ~1e8 particles.
+      GSPH_CHECK(total < std::numeric_limits<Index>::max(), "pair count fits the 32-bit offsets");
+      list.indices.resize(total);
+    }
+    std::copy(out.begin(), out.end(), list.indices.begin() + list.offsets[begin]);
   }
-  std::partial_sum(list.offsets.begin(), list.offsets.end(), list.offsets.begin());
-  list.indices.resize(list.offsets[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Index* out = list.indices.data() + list.offsets[i];
-    visit(i, [&](Index j) { *out++ = j; });
-    // Sorting by index fixes the order whatever the bucket layout (hash table size, collisions).
-    std::sort(list.indices.begin() + list.offsets[i], list.indices.begin() + list.offsets[i + 1]);
-  }
-  return list;
 }
 
 namespace {
@@ -100,11 +179,13 @@ void update_neighbors(Neighborhood& neighborhood, std::span<const Vec3> fluid_po
                       const UniformGrid* boundary_grid, std::span<const Vec3> boundary_positions,
                       double support_radius_m) {
   neighborhood.fluid_grid.build(fluid_positions, support_radius_m);
-  neighborhood.fluid = find_neighbors(neighborhood.fluid_grid, fluid_positions, fluid_positions,
-                                      support_radius_m, true);
+  find_neighbors(neighborhood.fluid, neighborhood.scratch, neighborhood.fluid_grid, fluid_positions,
+                 support_radius_m, true);
   if (boundary_grid != nullptr && !boundary_positions.empty()) {
-    neighborhood.boundary = find_neighbors(*boundary_grid, boundary_positions, fluid_positions,
-                                           support_radius_m, false);
+    GSPH_CHECK(boundary_grid->point_count() == boundary_positions.size(),
+               "the boundary grid was built from boundary_positions");
+    find_neighbors(neighborhood.boundary, neighborhood.scratch, *boundary_grid, fluid_positions,
+                   support_radius_m, false);
   } else {
     neighborhood.boundary.offsets.assign(fluid_positions.size() + 1, 0);
     neighborhood.boundary.indices.clear();

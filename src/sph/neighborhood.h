@@ -2,6 +2,9 @@
 // sort, and compressed (CSR) neighbour lists in a fixed order, so that every gather over them is
 // bitwise deterministic for any thread count. Works for points anywhere (no fixed domain).
 #pragma once
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -28,34 +31,66 @@ inline void for_each_neighbor(Index i, const NeighborList& list, Fn&& fn) {
   for (Index k = list.offsets[i]; k < end; ++k) fn(list.indices[k]);
 }
 
-// A uniform grid over a point set, stored as points sorted by hashed cell (counting sort, stable).
-// Hash collisions only add candidates, which the distance test removes.
+// A uniform grid over a point set, stored as points sorted by cell (counting sort, stable) with a
+// copy of their positions in that order, so that a query streams through contiguous memory.
+// Dense cell indexing over the points' bounding box when it has at most a few cells per point
+// (the usual case: fluid in a container); otherwise a spatial hash (points anywhere, e.g. far
+// outliers), where collisions only add candidates, which the distance test removes.
 class UniformGrid {
  public:
   void build(std::span<const Vec3> points, double cell_size_m);
 
   double cell_size_m() const { return cell_size_; }
   std::size_t point_count() const { return sorted_points_.size(); }
+  // Point indices and positions in grid order ([point_count]).
+  std::span<const Index> sorted_indices() const { return sorted_points_; }
+  std::span<const Vec3> sorted_positions() const { return sorted_positions_; }
 
-  // Calls fn(j) for every point j of the built set in the 27 cells around x (a superset of the
-  // points within one cell size of x), each at most once, in a fixed order.
+  // Calls fn(begin, end) for runs [begin, end) of grid-order slots that together hold every point
+  // in the 27 cells around x (a superset of the points within one cell size of x), each slot at
+  // most once, in a fixed order.
   template <class Fn>
-  void for_each_candidate(const Vec3& x, Fn&& fn) const;
+  void for_each_candidate_run(const Vec3& x, Fn&& fn) const;
+
+  // Calls fn(j) for every point j of the candidate runs around x (see above).
+  template <class Fn>
+  void for_each_candidate(const Vec3& x, Fn&& fn) const {
+    for_each_candidate_run(x, [&](Index begin, Index end) {
+      for (Index s = begin; s < end; ++s) fn(sorted_points_[s]);
+    });
+  }
 
  private:
+  std::int64_t cell_coordinate(double x) const {
+    return static_cast<std::int64_t>(std::floor(x / cell_size_));
+  }
   std::size_t bucket_of(std::int64_t cx, std::int64_t cy, std::int64_t cz) const;
 
   double cell_size_ = 0;
-  std::size_t bucket_count_ = 0;
-  std::vector<Index> bucket_start_;   // [bucket_count + 1]
-  std::vector<Index> sorted_points_;  // point indices ordered by bucket, then by index
+  bool dense_ = false;
+  std::int64_t cell_min_[3] = {0, 0, 0};    // dense: cell coordinates of the box's first cell
+  std::int64_t cell_count_[3] = {0, 0, 0};  // dense: cells per axis (x fastest)
+  std::size_t bucket_count_ = 0;            // dense: product of cell_count_; hashed: table size
+  std::vector<Index> bucket_start_;         // [bucket_count + 1]
+  std::vector<Index> sorted_points_;        // point indices ordered by bucket, then by index
+  std::vector<Vec3> sorted_positions_;      // positions in the order of sorted_points_
+  std::vector<std::uint32_t> point_bucket_; // build scratch, kept to avoid reallocation
+};
+
+// Per-thread buffers of the list construction, kept between calls to avoid reallocation.
+struct NeighborSearchScratch {
+  std::vector<std::vector<Index>> thread_indices;
 };
 
 // Neighbours within `radius_m` (|x_i - x_j| < radius) of every query among the grid's points.
 // If `exclude_same_index`, j == i is skipped (queries and grid points are the same set).
+// `grid_points` are the points the grid was built from (their count is checked).
 NeighborList find_neighbors(const UniformGrid& grid, std::span<const Vec3> grid_points,
                             std::span<const Vec3> queries, double radius_m,
                             bool exclude_same_index);
+// The same into an existing list, reusing its storage and the scratch buffers.
+void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const UniformGrid& grid,
+                    std::span<const Vec3> queries, double radius_m, bool exclude_same_index);
 
 // A permutation that orders points along a Morton (Z-order) curve of their grid cells, for cache
 // locality: apply it with ParticleSet::permute. Ties keep index order (deterministic).
@@ -66,6 +101,7 @@ struct Neighborhood {
   UniformGrid fluid_grid;
   NeighborList fluid;     // fluid neighbours of each fluid particle, self excluded
   NeighborList boundary;  // boundary neighbours of each fluid particle (empty lists if none)
+  NeighborSearchScratch scratch;
 };
 
 // Rebuilds fluid grid and both lists. `boundary_grid` is built once for static boundary particles.
@@ -74,11 +110,30 @@ void update_neighbors(Neighborhood& neighborhood, std::span<const Vec3> fluid_po
                       double support_radius_m);
 
 template <class Fn>
-void UniformGrid::for_each_candidate(const Vec3& x, Fn&& fn) const {
+void UniformGrid::for_each_candidate_run(const Vec3& x, Fn&& fn) const {
   if (sorted_points_.empty()) return;
-  const std::int64_t cx = static_cast<std::int64_t>(std::floor(x.x() / cell_size_));
-  const std::int64_t cy = static_cast<std::int64_t>(std::floor(x.y() / cell_size_));
-  const std::int64_t cz = static_cast<std::int64_t>(std::floor(x.z() / cell_size_));
+  const std::int64_t cx = cell_coordinate(x.x());
+  const std::int64_t cy = cell_coordinate(x.y());
+  const std::int64_t cz = cell_coordinate(x.z());
+  if (dense_) {
+    // Three cells adjacent along x are adjacent in the cell order: one run per (dy, dz) row.
+    const std::int64_t x_lo = std::max<std::int64_t>(cx - 1 - cell_min_[0], 0);
+    const std::int64_t x_hi = std::min<std::int64_t>(cx + 1 - cell_min_[0], cell_count_[0] - 1);
+    if (x_lo > x_hi) return;
+    for (std::int64_t z = cz - 1; z <= cz + 1; ++z) {
+      const std::int64_t kz = z - cell_min_[2];
+      if (kz < 0 || kz >= cell_count_[2]) continue;
+      for (std::int64_t y = cy - 1; y <= cy + 1; ++y) {
+        const std::int64_t ky = y - cell_min_[1];
+        if (ky < 0 || ky >= cell_count_[1]) continue;
+        const std::size_t row = static_cast<std::size_t>((kz * cell_count_[1] + ky) * cell_count_[0]);
+        const Index begin = bucket_start_[row + static_cast<std::size_t>(x_lo)];
+        const Index end = bucket_start_[row + static_cast<std::size_t>(x_hi) + 1];
+        if (begin < end) fn(begin, end);
+      }
+    }
+    return;
+  }
   std::size_t visited[27];
   int n_visited = 0;
   for (int dz = -1; dz <= 1; ++dz)
@@ -89,7 +144,7 @@ void UniformGrid::for_each_candidate(const Vec3& x, Fn&& fn) const {
         for (int k = 0; k < n_visited; ++k) seen = seen || visited[k] == b;
         if (seen) continue;
         visited[n_visited++] = b;
-        for (Index s = bucket_start_[b]; s < bucket_start_[b + 1]; ++s) fn(sorted_points_[s]);
+        if (bucket_start_[b] < bucket_start_[b + 1]) fn(bucket_start_[b], bucket_start_[b + 1]);
       }
 }
 

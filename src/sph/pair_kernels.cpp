@@ -3,17 +3,24 @@
 namespace gsph::sph {
 
 namespace {
+// W and grad W of every pair from one distance per pair (Kernel::value and Kernel::gradient would
+// each take the norm): grad_i W = dW/dr(q) / r * r_ij, zero at r = 0 and beyond the support,
+// exactly as Kernel::gradient computes it.
 void fill_pairs(const NeighborList& list, const Kernel& kernel, std::span<const Vec3> queries,
                 std::span<const Vec3> points, std::vector<double>& w, std::vector<Vec3>& grad_w) {
   w.resize(list.indices.size());
   grad_w.resize(list.indices.size());
   const std::size_t n = list.query_count();
+  const double h = kernel.support_radius_m();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x_i = queries[i];
     for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
-      const Vec3 r_ij = queries[i] - points[list.indices[k]];
-      w[k] = kernel.value(r_ij.norm());
-      grad_w[k] = kernel.gradient(r_ij);
+      const Vec3 r_ij = x_i - points[list.indices[k]];
+      const double r = r_ij.norm();
+      const double q = r / h;
+      w[k] = kernel.value(r);
+      grad_w[k] = (q >= 1.0 || r <= 1e-12 * h) ? Vec3::Zero() : Vec3((kernel.derivative(q) / r) * r_ij);
     }
   }
 }

@@ -36,13 +36,14 @@ CaseResult run_covariance_dynamic(const CaseOptions& options) {
   CaseResult r;
   r.name = "covariance_dynamic";
   sim::Simulation simulation(dam_break());
+  simulation.spatial_reorder_interval_steps = 0;  // the copies below are indexed like the fluid
   const std::size_t n = simulation.fluid().size();
   const CovarianceIntegrator integrators[3] = {CovarianceIntegrator::implicit_euler,
                                                CovarianceIntegrator::exponential,
                                                CovarianceIntegrator::cayley};
   const char* names[3] = {"implicit_euler", "exponential", "cayley"};
   // One covariance copy per integrator, all driven by the same gradients (Sigma does not feed back
-  // into the dynamics). The simulation never reorders its particles, so index i stays particle i.
+  // into the dynamics). With reordering off, index i stays particle i.
   ParticleSet copies[3];
   for (ParticleSet& c : copies) {
     c.resize(n);
