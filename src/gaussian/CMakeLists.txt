@@ -3,6 +3,7 @@ add_library(gsph_gaussian
   covariance.cpp
   velocity_gradient.cpp
   covariance_update.cpp
+  covariance_stretch_limit.cpp
   sh_rotation.cpp
   prepare.cpp
   point_kd_tree.cpp

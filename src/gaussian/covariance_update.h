@@ -6,6 +6,7 @@
 
 #include "core/particle_set.h"
 #include "core/settings_fields.h"
+#include "gaussian/covariance_stretch_limit.h"
 #include "gaussian/velocity_gradient.h"
 #include "sph/kernels.h"
 #include "sph/neighborhood.h"
@@ -29,6 +30,7 @@ struct CovarianceSettings {
   double singular_rcond = 1e-10;
   // Keep the accumulated deformation F_i = A_n ... A_1 (for rotating SH with the flow).
   bool track_deformation = false;
+  CovarianceStretchLimit stretch_limit;  // applied by the simulation after each update
 };
 
 template <class V>
@@ -49,6 +51,7 @@ void visit_fields(V& v, CovarianceSettings& s) {
            "reciprocal condition number below which the step matrix counts as singular (1)");
   v.boolean("track_deformation", s.track_deformation,
             "accumulate F = product of step matrices (SH rotation with the flow)");
+  v.section("stretch_limit", s.stretch_limit);
 }
 
 // The step matrix A for one particle, or nothing if the matrix to invert is singular

@@ -5,9 +5,12 @@
 namespace gsph::sim {
 
 PostStepHook covariance_update_hook(const gaussian::CovarianceSettings& settings) {
-  return [settings](const PostStepContext& context) {
+  return [settings, before = std::vector<Mat3>()](const PostStepContext& context) mutable {
+    if (settings.stretch_limit.enabled) before = context.fluid.covariance_m2;
     const gaussian::CovarianceUpdateReport report = gaussian::update_covariances(
         context.fluid, context.neighbors, context.kernel, context.dt_s, settings);
+    gaussian::limit_covariance_stretch(context.fluid, before, context.kernel.support_radius_m(),
+                                       settings.stretch_limit);
     if (report.singular > 0)
       std::fprintf(stderr,
                    "warning: step %ld: covariance step matrix singular for %zu particles (first: "

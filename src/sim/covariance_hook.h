@@ -11,7 +11,8 @@ namespace gsph::sim {
 // PostStepContext hands them over (its comment says to which positions the lists belong); the
 // kernel gradients are evaluated at the current positions, so a pair that has left the support
 // contributes zero.
-// A singular step matrix is reported on stderr (step, count, first particle) and Sigma kept there.
+// Then the stretch limit (gaussian/covariance_stretch_limit.h) bounds the updated Sigma against
+// the one before the step. A singular step matrix is reported on stderr (step, count, first particle) and Sigma kept there.
 PostStepHook covariance_update_hook(const gaussian::CovarianceSettings& settings);
 
 }  // namespace gsph::sim
