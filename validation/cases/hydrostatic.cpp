@@ -5,10 +5,67 @@
 #include <cstdio>
 
 #include "io/atomic_file.h"
+#include "sph/kernels.h"
 #include "sim/simulation.h"
 #include "validation/cases/case_files.h"
 
 namespace gsph::validation {
+
+namespace {
+
+// DFSPH's per-step pressure is the impulse that keeps this step's density error in tolerance, not
+// a smooth field: on a resting column it alternates from step to step and carries a particle-scale
+// pattern the SPH gradient does not see (the near-null space of A = -G^T G, issue 7). The settled
+// pressure is therefore taken as the mean over the last 0.1 s, kernel-interpolated (Shepard) at each
+// particle; the raw per-particle values of the last step are reported beside it.
+constexpr double kAveragingWindow_s = 0.1;
+
+struct WindowMean {
+  std::vector<Vec3> position_m;  // by particle id
+  std::vector<double> pressure_pa;
+  int samples = 0;
+};
+
+void accumulate(const ParticleSet& fluid, WindowMean& mean) {
+  if (mean.samples == 0) {
+    mean.position_m.assign(fluid.size(), Vec3::Zero());
+    mean.pressure_pa.assign(fluid.size(), 0.0);
+  }
+  for (std::size_t i = 0; i < fluid.size(); ++i) {
+    mean.position_m[fluid.id[i]] += fluid.position_m[i];
+    mean.pressure_pa[fluid.id[i]] += fluid.pressure_pa[i];
+  }
+  ++mean.samples;
+}
+
+// p~_i = sum_j W_ij p_j / sum_j W_ij over all particles (self included): the SPH interpolant with
+// Shepard normalisation (Monaghan 2005, Eq. 2.11). Brute force: the column has 2,000 particles.
+std::vector<double> shepard_interpolated(const std::vector<Vec3>& x, const std::vector<double>& p,
+                                         const sph::Kernel& kernel) {
+  std::vector<double> smoothed(x.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    double weighted = 0, weight = 0;
+    for (std::size_t j = 0; j < x.size(); ++j) {
+      const double w = kernel.value((x[i] - x[j]).norm());
+      weighted += w * p[j];
+      weight += w;
+    }
+    smoothed[i] = weighted / weight;
+  }
+  return smoothed;
+}
+
+struct L2 {
+  double error2 = 0, exact2 = 0;
+  void add(double value, double exact) {
+    error2 += (value - exact) * (value - exact);
+    exact2 += exact * exact;
+  }
+  double percent() const { return exact2 > 0 ? 100 * std::sqrt(error2 / exact2) : 1e300; }
+};
+
+}  // namespace
 
 HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides,
                                        const std::string& plot_csv_path) {
@@ -20,13 +77,19 @@ HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides
   const double h = sim::support_radius_m(settings.fluid);
   const double initial_height = settings.fluid_blocks.at(0).max_m.z() - settings.fluid_blocks.at(0).min_m.z();
   const double end = settings.time.end_time_s;
-  std::vector<double> kinetic_energy, times;
+  std::vector<double> kinetic_energy;
+  WindowMean window;
   while (simulation.time_s() < end * (1 - 1e-12)) {
     simulation.step();
     kinetic_energy.push_back(kinetic_energy_j(simulation.fluid()));
-    times.push_back(simulation.time_s());
+    if (simulation.time_s() > end - kAveragingWindow_s) accumulate(simulation.fluid(), window);
   }
   const ParticleSet& fluid = simulation.fluid();
+  for (Vec3& x : window.position_m) x /= window.samples;
+  for (double& p : window.pressure_pa) p /= window.samples;
+  const std::vector<double> settled_pressure =
+      shepard_interpolated(window.position_m, window.pressure_pa, sph::Kernel(settings.fluid.kernel, h));
+
   HydrostaticMetrics m;
   // Settled surface: the mean height of the top layer (particles within r of the highest) plus r,
   // the same convention that makes the initial lattice's surface the block top.
@@ -42,22 +105,29 @@ HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides
   m.settled_height_m = sum / count + r;
   m.height_change_percent = 100 * std::abs(m.settled_height_m - initial_height) / initial_height;
   const Vec3 lo = settings.boundary.box_min_m, hi = settings.boundary.box_max_m;
-  double error2 = 0, exact2 = 0;
-  std::string csv = "z_m,p_pa,p_exact_pa\n";
-  char line[128];
+  auto interior = [&](const Vec3& x) {
+    return x.x() > lo.x() + h && x.x() < hi.x() - h && x.y() > lo.y() + h && x.y() < hi.y() - h &&
+           x.z() > lo.z() + h && x.z() < m.settled_height_m - h;
+  };
+  L2 settled, last_step;
+  std::string csv = "z_m,p_pa,p_exact_pa,p_last_step_pa\n";
+  char line[160];
   for (std::size_t i = 0; i < fluid.size(); ++i) {
     const Vec3& x = fluid.position_m[i];
-    const bool interior = x.x() > lo.x() + h && x.x() < hi.x() - h && x.y() > lo.y() + h &&
-                          x.y() < hi.y() - h && x.z() > lo.z() + h && x.z() < m.settled_height_m - h;
-    if (!interior) continue;
+    if (interior(x)) last_step.add(fluid.pressure_pa[i], rho0 * g * (m.settled_height_m - x.z()));
+  }
+  for (std::size_t id = 0; id < window.position_m.size(); ++id) {
+    const Vec3& x = window.position_m[id];
+    if (!interior(x)) continue;
     const double exact = rho0 * g * (m.settled_height_m - x.z());
-    error2 += (fluid.pressure_pa[i] - exact) * (fluid.pressure_pa[i] - exact);
-    exact2 += exact * exact;
+    settled.add(settled_pressure[id], exact);
     ++m.interior_particles;
-    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g\n", x.z(), fluid.pressure_pa[i], exact);
+    std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g\n", x.z(), settled_pressure[id], exact,
+                  window.pressure_pa[id]);
     csv += line;
   }
-  m.pressure_l2_error_percent = exact2 > 0 ? 100 * std::sqrt(error2 / exact2) : 1e300;
+  m.pressure_l2_error_percent = settled.percent();
+  m.last_step_pressure_l2_error_percent = last_step.percent();
   m.final_density_error_percent = simulation.last_step().density.final_error_percent;
   const std::size_t quarter = std::max<std::size_t>(1, kinetic_energy.size() / 4);
   double early = 0, late = 0;
@@ -80,7 +150,10 @@ CaseResult run_hydrostatic(const CaseOptions& options) {
   const HydrostaticMetrics m = measure_hydrostatic({}, plot);
   const sim::CaseSettings settings = load_shipped_case("hydrostatic");
   r.at_most("pressure_l2_error_percent", m.pressure_l2_error_percent, 2.0,
-            "issue 3: interior pressure vs rho0 |g| (H_s - z), relative L2 <= 2 %");
+            "issue 3: interior pressure vs rho0 |g| (H_s - z), relative L2 <= 2 % (pressure: "
+            "mean of the last 0.1 s, kernel-interpolated)");
+  r.report("last_step_pressure_l2_error_percent", m.last_step_pressure_l2_error_percent,
+           "the same, raw per-particle pressure of the last step");
   r.at_most("final_density_error_percent", m.final_density_error_percent,
             settings.solver.density.max_density_error_percent,
             "the case's solver tolerance (cases/hydrostatic.json)");

@@ -9,7 +9,8 @@
 namespace gsph::validation {
 
 struct HydrostaticMetrics {
-  double pressure_l2_error_percent = 0;     // interior particles, relative L2
+  double pressure_l2_error_percent = 0;     // interior particles, relative L2, settled pressure
+  double last_step_pressure_l2_error_percent = 0;  // the same, raw pressure of the last step
   double final_density_error_percent = 0;   // the last density solve's average error
   double height_change_percent = 0;         // |H_s - H0| / H0
   double late_to_early_kinetic_energy = 0;  // mean KE of the last quarter / of the first quarter

@@ -1,0 +1,32 @@
+// Issue 7: the hydrostatic case (cases/hydrostatic.json) passes with solver.pressure = "direct",
+// the DFSPH density solve replaced by the SuiteSparse solve with an active-set loop. Limits are
+// those of run_hydrostatic (validation/cases/hydrostatic.cpp), with their sources. Label
+// known_failure: the column does not come to rest with this solve either (see README, status).
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "validation/cases/hydrostatic.h"
+
+namespace gsph::validation {
+namespace {
+
+TEST(HydrostaticDirect, PassesWithDirectPressureSolve) {
+  const HydrostaticMetrics m = measure_hydrostatic({"solver.pressure=direct"}, "");
+  std::cout << "pressure_l2_error_percent " << m.pressure_l2_error_percent
+            << "\nfinal_density_error_percent " << m.final_density_error_percent
+            << "\nheight_change_percent " << m.height_change_percent
+            << "\nlate_to_early_kinetic_energy " << m.late_to_early_kinetic_energy
+            << "\nfinal_max_speed_m_s " << m.final_max_speed_m_s << " (limit " << m.speed_limit_m_s
+            << ")\n";
+  EXPECT_LE(m.pressure_l2_error_percent, 2.0);  // issue 3: relative L2 <= 2 %
+  // The case's iterative tolerance (0.01 %): the direct solve reaches round-off, far below.
+  EXPECT_LE(m.final_density_error_percent, 0.01);
+  EXPECT_LE(m.height_change_percent, 1.0);          // issue 3: volume change <= 1 %
+  EXPECT_LE(m.late_to_early_kinetic_energy, 1.0);   // issue 3: kinetic energy decays
+  EXPECT_LE(m.final_max_speed_m_s, m.speed_limit_m_s);  // issue 3: <= 1e-3 sqrt(|g| H)
+}
+
+}  // namespace
+}  // namespace gsph::validation
+
