@@ -7,8 +7,10 @@
 
 #include "app/commands.h"
 #include "core/errors.h"
+#include "io/hdf5_file.h"
 
 int main(int argc, char** argv) {
+  gsph::io::h5::skip_library_exit_cleanup();  // before any other HDF5 call (io/hdf5_file.h)
   CLI::App cli{"Gaussian SPH Fluid: 3D Gaussian Splatting scenes simulated as a DFSPH fluid"};
   cli.require_subcommand(1);
   gsph::app::register_commands(cli);

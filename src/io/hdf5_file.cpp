@@ -1,5 +1,9 @@
 #include "io/hdf5_file.h"
 
+#include <cstdio>
+
+#include "io/atomic_file.h"
+
 #include <algorithm>
 
 #include "core/errors.h"
@@ -21,6 +25,24 @@ Handle::~Handle() {
 }
 
 void silence_library_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+void skip_library_exit_cleanup() { H5dont_atexit(); }
+
+void write_file_atomically(const std::string& path, const std::function<void(hid_t file)>& fill) {
+  const std::string temporary = temporary_path_for(path);
+  try {
+    {
+      Handle file = create_file(temporary);
+      fill(file.id());
+      if (H5Fflush(file.id(), H5F_SCOPE_GLOBAL) < 0)
+        throw InputError(path + ": flush failed (disk full?)");
+    }
+    commit_temporary(temporary, path);
+  } catch (...) {
+    std::remove(temporary.c_str());
+    throw;
+  }
+}
 
 namespace {
 

@@ -4,6 +4,7 @@
 #include <hdf5.h>
 
 #include <span>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,14 @@ class Handle {
 
 // Silences HDF5's own error printing for the lifetime of the process (we report our own errors).
 void silence_library_errors();
+// Keeps the HDF5 library from registering its atexit clean-up. Call first thing in main: after a
+// write failed (disk full) HDF5 holds a half-closed file that its exit clean-up dereferences
+// (a crash after the error message, measured under `ulimit -f`); every file of ours is closed
+// explicitly, so the clean-up has nothing left to save.
+void skip_library_exit_cleanup();
+// Writes an HDF5 file as path.tmp<pid>, flushes, closes and renames it over path; on any error
+// the temporary is removed and the error rethrown, so path is either the old or the new file.
+void write_file_atomically(const std::string& path, const std::function<void(hid_t file)>& fill);
 
 Handle create_file(const std::string& path);  // truncates
 Handle open_file_read(const std::string& path);  // InputError if not an HDF5 file

@@ -166,44 +166,36 @@ void RunArchive::add_frame(double time_s, long step, const ParticleSet& fluid, c
                            const std::map<long, Table>& convergence, const Checkpoint& checkpoint) {
   const int frame = frame_count();
   const std::string file = run_dir_ + "/" + frame_file_name(frame);
-  const std::string temporary = temporary_path_for(file);
-  {
-    h5::Handle f = h5::create_file(temporary);
-    h5::Handle g = h5::create_group(f.id(), step_group(frame));
+  h5::write_file_atomically(file, [&](hid_t f) {
+    h5::Handle g = h5::create_group(f, step_group(frame));
     h5::write_double_attribute(g.id(), "TimeValue", time_s);
     h5::write_double_attribute(g.id(), "step", static_cast<double>(step));
     write_frame_datasets(g.id(), fluid);
-    if (H5Fflush(f.id(), H5F_SCOPE_GLOBAL) < 0) throw InputError(file + ": flush failed (disk full?)");
-  }
-  commit_temporary(temporary, file);
+  });
   frame_times_.push_back(time_s);
   write_master(stats, convergence, checkpoint);
 }
 
 void RunArchive::write_master(const Table& stats, const std::map<long, Table>& convergence,
                               const Checkpoint& checkpoint) const {
-  const std::string temporary = temporary_path_for(path_);
-  {
-    h5::Handle f = h5::create_file(temporary);
+  h5::write_file_atomically(path_, [&](hid_t f) {
     for (int k = 0; k < frame_count(); ++k) {
       const std::string target = frame_file_name(k);
       const std::string object = "/" + step_group(k);
-      if (H5Lcreate_external(target.c_str(), object.c_str(), f.id(), step_group(k).c_str(),
+      if (H5Lcreate_external(target.c_str(), object.c_str(), f, step_group(k).c_str(),
                              H5P_DEFAULT, H5P_DEFAULT) < 0)
         throw InputError(path_ + ": cannot link frame " + std::to_string(k));
     }
-    h5::Handle c = h5::create_group(f.id(), "case");
+    h5::Handle c = h5::create_group(f, "case");
     h5::write_string(c.id(), "format", kFormatTag);
     h5::write_string(c.id(), "case_json", provenance_.case_json);
     h5::write_string(c.id(), "project_version", provenance_.project_version);
     h5::write_string(c.id(), "library_versions", provenance_.library_versions);
-    write_table(f.id(), "stats", stats);
-    h5::Handle conv = h5::create_group(f.id(), "convergence");
+    write_table(f, "stats", stats);
+    h5::Handle conv = h5::create_group(f, "convergence");
     for (const auto& [step, table] : convergence) write_table(conv.id(), "step_" + std::to_string(step), table);
-    write_checkpoint_group(f.id(), checkpoint);
-    if (H5Fflush(f.id(), H5F_SCOPE_GLOBAL) < 0) throw InputError(path_ + ": flush failed (disk full?)");
-  }
-  commit_temporary(temporary, path_);
+    write_checkpoint_group(f, checkpoint);
+  });
 }
 
 ArchiveSummary read_archive_summary(const std::string& path) {

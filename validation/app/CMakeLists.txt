@@ -8,3 +8,9 @@ add_test(NAME BadInputs.CorpusRejectedWithExitCode2
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs_test.py $<TARGET_FILE:gsph>
           ${GSPH_SOURCE_DIR}/validation/data/bad)
 set_tests_properties(BadInputs.CorpusRejectedWithExitCode2 PROPERTIES LABELS unit TIMEOUT 600)
+
+# A full output disk during a run: a clear error (exit 2), no temporaries, the archive readable.
+add_test(NAME FullDisk.ClearErrorAndArchiveStaysReadable
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.py $<TARGET_FILE:gsph>
+          ${GSPH_SOURCE_DIR}/cases/free_fall.json)
+set_tests_properties(FullDisk.ClearErrorAndArchiveStaysReadable PROPERTIES LABELS unit TIMEOUT 600)
