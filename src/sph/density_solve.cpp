@@ -12,14 +12,11 @@ namespace {
 // scratch.source, and the average of its compressive part as percent of rho0.
 double predicted_error_percent(const ParticleSet& particles, const StepPairs& pairs, double dt_s,
                                double rest_density_kg_m3, SolveScratch& scratch) {
-  compute_density_rate(particles, pairs, scratch.source);
-  const std::size_t n = particles.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double predicted = particles.density_kg_m3[i] + dt_s * scratch.source[i];
+  for_each_density_rate(particles, pairs, [&](std::size_t i, double rate) {
+    const double predicted = particles.density_kg_m3[i] + dt_s * rate;
     scratch.source[i] = predicted - rest_density_kg_m3;
     scratch.error[i] = std::max(scratch.source[i], 0.0) / rest_density_kg_m3;
-  }
+  });
   return 100.0 * average_in_order(scratch.error);
 }
 

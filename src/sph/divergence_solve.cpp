@@ -13,17 +13,14 @@ namespace {
 double clamped_rate_error_percent(const ParticleSet& particles, const StepPairs& pairs,
                                   double dt_s, double rest_density_kg_m3, int min_neighbors,
                                   SolveScratch& scratch) {
-  compute_density_rate(particles, pairs, scratch.source);
-  const std::size_t n = particles.size();
   const NeighborList& fluid = pairs.neighbors.fluid;
   const NeighborList& boundary = pairs.neighbors.boundary;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  for_each_density_rate(particles, pairs, [&](std::size_t i, double s_i) {
     const Index count = fluid.count(static_cast<Index>(i)) + boundary.count(static_cast<Index>(i));
-    const double rate = static_cast<int>(count) < min_neighbors ? 0.0 : scratch.source[i];
+    const double rate = static_cast<int>(count) < min_neighbors ? 0.0 : s_i;
     scratch.source[i] = rate;
     scratch.error[i] = std::max(rate, 0.0) * dt_s / rest_density_kg_m3;
-  }
+  });
   return 100.0 * average_in_order(scratch.error);
 }
 

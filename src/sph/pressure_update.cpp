@@ -7,13 +7,18 @@ void apply_stiffness_to_velocities(ParticleSet& particles, const StepPairs& pair
   const std::size_t n = particles.size();
   const NeighborList& fluid = pairs.neighbors.fluid;
   const NeighborList& boundary = pairs.neighbors.boundary;
+  const double* mass = particles.mass_kg.data();
+  const Vec3* fluid_grad_w = pairs.kernels.fluid_grad_w.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const double q_i = stiffness[i];
     Vec3 sum = Vec3::Zero();
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
       const Index j = fluid.indices[k];
-      sum += (particles.mass_kg[j] * (q_i + stiffness[j])) * pairs.kernels.fluid_grad_w[k];
+      const double q_ij = q_i + stiffness[j];
+      // A zero term adds +-0, which leaves a sum that starts at +0 bitwise unchanged; skipping it
+      // saves reading its gradient (the compression-only solves leave most stiffnesses at zero).
+      if (q_ij != 0) sum += (mass[j] * q_ij) * fluid_grad_w[k];
     }
     if (q_i != 0)
       for (Index k = boundary.offsets[i]; k < boundary.offsets[i + 1]; ++k)
@@ -24,21 +29,7 @@ void apply_stiffness_to_velocities(ParticleSet& particles, const StepPairs& pair
 
 void compute_density_rate(const ParticleSet& particles, const StepPairs& pairs,
                           std::span<double> rate) {
-  const std::size_t n = particles.size();
-  const NeighborList& fluid = pairs.neighbors.fluid;
-  const NeighborList& boundary = pairs.neighbors.boundary;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& v_i = particles.velocity_m_s[i];
-    double sum = 0;
-    for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
-      const Index j = fluid.indices[k];
-      sum += particles.mass_kg[j] * (v_i - particles.velocity_m_s[j]).dot(pairs.kernels.fluid_grad_w[k]);
-    }
-    for (Index k = boundary.offsets[i]; k < boundary.offsets[i + 1]; ++k)
-      sum += pairs.boundary_mass_kg[boundary.indices[k]] * v_i.dot(pairs.kernels.boundary_grad_w[k]);
-    rate[i] = sum;
-  }
+  for_each_density_rate(particles, pairs, [&](std::size_t i, double s_i) { rate[i] = s_i; });
 }
 
 double average_in_order(std::span<const double> values) {

@@ -22,6 +22,31 @@ void apply_stiffness_to_velocities(ParticleSet& particles, const StepPairs& pair
 void compute_density_rate(const ParticleSet& particles, const StepPairs& pairs,
                           std::span<double> rate);
 
+// The same rate, handed to finish(i, s_i) inside the parallel loop that computes it, so that a
+// solve's per-particle error needs no pass of its own. finish may write only particle i's data.
+template <class Finish>
+void for_each_density_rate(const ParticleSet& particles, const StepPairs& pairs, Finish&& finish) {
+  const std::size_t n = particles.size();
+  const NeighborList& fluid = pairs.neighbors.fluid;
+  const NeighborList& boundary = pairs.neighbors.boundary;
+  const Vec3* velocity = particles.velocity_m_s.data();
+  const double* mass = particles.mass_kg.data();
+  const Vec3* fluid_grad_w = pairs.kernels.fluid_grad_w.data();
+  const Vec3* boundary_grad_w = pairs.kernels.boundary_grad_w.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 v_i = velocity[i];
+    double sum = 0;
+    for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
+      const Index j = fluid.indices[k];
+      sum += mass[j] * (v_i - velocity[j]).dot(fluid_grad_w[k]);
+    }
+    for (Index k = boundary.offsets[i]; k < boundary.offsets[i + 1]; ++k)
+      sum += pairs.boundary_mass_kg[boundary.indices[k]] * v_i.dot(boundary_grad_w[k]);
+    finish(i, sum);
+  }
+}
+
 // Average over all particles of a per-particle error, summed in index order (deterministic).
 double average_in_order(std::span<const double> values);
 

@@ -1,5 +1,6 @@
 // Pins the neighbour search: the grid lists equal brute force on random, clustered and lattice sets
-// (points on cell borders, negative coordinates, far outliers), in a fixed order, for any thread count.
+// (points on cell borders, negative coordinates, far outliers), in a fixed order, for any thread
+// count, and the dense and hashed grid layouts give the same lists.
 #include "sph/neighborhood.h"
 
 #include <gtest/gtest.h>
@@ -73,6 +74,25 @@ TEST(Neighborhood, LatticeOnCellBordersEqualsBruteForce) {
     for (int b = -6; b < 6; ++b)
       for (int c = -6; c < 6; ++c) p.push_back(Vec3(a, b, c) * (h / 2));
   expect_equal_to_brute_force(p, h);
+}
+
+TEST(Neighborhood, DenseAndHashedGridsGiveTheSameLists) {
+  // A far outlier stretches the bounding box beyond the dense grid's cell budget, so the same
+  // points (plus the outlier, which has no neighbours) are searched through the spatial hash.
+  const auto dense_points = random_points(4000, 0.3, 8);
+  auto hashed_points = dense_points;
+  hashed_points.push_back(Vec3(1e5, 1e5, 1e5));
+  const double h = 0.05;
+  UniformGrid dense, hashed;
+  dense.build(dense_points, h);
+  hashed.build(hashed_points, h);
+  const NeighborList a = find_neighbors(dense, dense_points, dense_points, h, true);
+  const NeighborList b = find_neighbors(hashed, hashed_points, hashed_points, h, true);
+  ASSERT_EQ(b.query_count(), a.query_count() + 1);
+  EXPECT_EQ(b.count(static_cast<Index>(dense_points.size())), 0u);
+  for (std::size_t i = 0; i < dense_points.size(); ++i)
+    ASSERT_EQ(std::vector<Index>(a.of(i).begin(), a.of(i).end()),
+              std::vector<Index>(b.of(i).begin(), b.of(i).end())) << "particle " << i;
 }
 
 TEST(Neighborhood, BoundaryQueryEqualsBruteForce) {
