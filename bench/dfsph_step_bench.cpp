@@ -1,5 +1,6 @@
 // One full DFSPH step (neighbour search, densities and factors, both solves, forces, advection)
-// of a dam break with Akinci boundary particles, at about 10k, 100k and 1M fluid particles.
+// of a dam break with Akinci boundary particles, at about 10k, 100k and 1M fluid particles, and of
+// the reference implementation's dam break (cases/bench/dam_break_*.json) after 0.1 s of flow.
 // Counters: particle_steps_per_s, iterations per step of both solves, bytes per fluid particle.
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -66,7 +67,39 @@ void BM_DfsphStep(benchmark::State& state) {
   state.SetLabel("dam break, Akinci walls, seed none (lattice), " + std::to_string(threads) + " threads");
 }
 
+// The performance scene at 7k / 59k / 118k particles (argument: particles per block axis, 19, 39
+// or 49), stepped to t = 0.1 s (the block has started to collapse, warm-started solves) before
+// timing, so that the figures are those of a running simulation rather than of the first steps.
+void BM_ReferenceDamBreakStep(benchmark::State& state) {
+  const int threads = 2;
+  omp_set_num_threads(threads);
+  const long across = state.range(0);
+  const std::string name = across == 19 ? "dam_break_7k" : across == 39 ? "dam_break_59k" : "dam_break_118k";
+  const gsph::sim::CaseSettings settings =
+      gsph::sim::load_case(std::string(GSPH_SOURCE_DIR) + "/cases/bench/" + name + ".json", {});
+  gsph::sim::Simulation simulation(settings);
+  while (simulation.time_s() < 0.1) simulation.step();
+  double density_iterations = 0, divergence_iterations = 0;
+  long steps = 0;
+  for (auto _ : state) {
+    const gsph::sim::StepStats& s = simulation.step();
+    density_iterations += s.density.iterations;
+    divergence_iterations += s.divergence.iterations;
+    ++steps;
+  }
+  const double n = static_cast<double>(simulation.fluid().size());
+  state.counters["particles"] = n;
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(n * static_cast<double>(steps), benchmark::Counter::kIsRate);
+  state.counters["density_iterations"] = density_iterations / steps;
+  state.counters["divergence_iterations"] = divergence_iterations / steps;
+  state.SetLabel(name + ", seed none (lattice), " + std::to_string(threads) + " threads");
+}
+
 }  // namespace
+
+BENCHMARK(BM_ReferenceDamBreakStep)->Arg(19)->Arg(39)->Arg(49)->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->Iterations(10);
 
 BENCHMARK(BM_DfsphStep)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)
     ->UseRealTime()->Iterations(5);

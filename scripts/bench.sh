@@ -5,7 +5,8 @@
 #   CASE     default: cases/bench/dam_break_{7k,59k,118k}.json
 #   T        simulated seconds per run (default: the case's end time, 1 s)
 #   N        runs per case (default 3); min and median are reported
-# GSPH_BUILD_DIR=dir builds only the gsph target there instead of scripts/build.sh's full build.
+# GSPH_BUILD_DIR=dir builds only the gsph target there instead of scripts/build.sh's full build;
+# GSPH_BENCH_REPORT=file writes the table there instead of results/performance.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -39,8 +40,9 @@ fi
 gsph="$build_dir/src/app/gsph"
 [ -x "$gsph" ] || { echo "bench.sh: $gsph not found (build first)" >&2; exit 2; }
 
+report="${GSPH_BENCH_REPORT:-results/performance.md}"
 runs_root=runs/bench
-mkdir -p "$runs_root" results
+mkdir -p "$runs_root" "$(dirname "$report")"
 records="$runs_root/records.jsonl"
 : > "$records"
 for case_file in "${cases[@]}"; do
@@ -87,7 +89,7 @@ print("%s run %d: %d steps, %.1f ms/step, %.3f M particle-steps/s (load before: 
   done
 done
 
-/usr/bin/python3 - "$records" "${end_time:-the case end time (1 s)}" "$(nproc)" > results/performance.md <<'EOF'
+/usr/bin/python3 - "$records" "${end_time:-the case end time (1 s)}" "$(nproc)" > "$report" <<'EOF'
 import json, statistics, sys
 records = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
 end_time, cores = sys.argv[2], sys.argv[3]
@@ -185,4 +187,4 @@ for name, runs in sorted(by_case.items(), key=lambda kv: kv[1][0]["particles"]):
 out.append("")
 print("\n".join(out))
 EOF
-cat results/performance.md
+cat "$report"
