@@ -75,7 +75,7 @@ const StepStats& Simulation::step() {
                                           accel_);
   const double dt = sph::choose_time_step(settings_.time.step, fluid_, accel_, previous_dt_s_, r);
   sph::predict_velocities(fluid_, accel_, dt);
-  sph::apply_xsph(fluid_, pairs, fluid.xsph_factor, xsph_scratch_);
+  sph::apply_xsph(fluid_, pairs, kernel_, fluid.xsph_factor, xsph_scratch_);
   clock.lap(stage_times_.non_pressure_forces_s);
   for (const PreDensitySolveHook& hook : pre_density_solve_hooks)
     hook({fluid_, pairs, factor_, dt, step_ + 1});

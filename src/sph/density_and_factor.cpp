@@ -11,12 +11,14 @@ void compute_density_and_factor(ParticleSet& particles, const StepPairs& pairs,
   const double w0 = kernel.value_at_zero();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x_i = particles.position_m[i];
     double density = particles.mass_kg[i] * w0;
     Vec3 sum_grad = Vec3::Zero();
     double sum_squares = 0;
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
-      const double m_j = particles.mass_kg[fluid.indices[k]];
-      density += m_j * pairs.kernels.fluid_w[k];
+      const Index j = fluid.indices[k];
+      const double m_j = particles.mass_kg[j];
+      density += m_j * kernel.value((x_i - particles.position_m[j]).norm());
       const Vec3 g = m_j * pairs.kernels.fluid_grad_w[k];
       sum_grad += g;
       sum_squares += g.squaredNorm();

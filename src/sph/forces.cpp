@@ -30,8 +30,8 @@ void compute_non_pressure_accelerations(const ParticleSet& particles, const Step
   }
 }
 
-void apply_xsph(ParticleSet& particles, const StepPairs& pairs, double xsph_factor,
-                std::vector<Vec3>& scratch) {
+void apply_xsph(ParticleSet& particles, const StepPairs& pairs, const Kernel& kernel,
+                double xsph_factor, std::vector<Vec3>& scratch) {
   if (xsph_factor == 0) return;
   const std::size_t n = particles.size();
   scratch = particles.velocity_m_s;
@@ -42,7 +42,8 @@ void apply_xsph(ParticleSet& particles, const StepPairs& pairs, double xsph_fact
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
       const Index j = fluid.indices[k];
       const double rho_ij = 0.5 * (particles.density_kg_m3[i] + particles.density_kg_m3[j]);
-      sum += (particles.mass_kg[j] / rho_ij * pairs.kernels.fluid_w[k]) * (scratch[j] - scratch[i]);
+      const double w_ij = kernel.value((particles.position_m[i] - particles.position_m[j]).norm());
+      sum += (particles.mass_kg[j] / rho_ij * w_ij) * (scratch[j] - scratch[i]);
     }
     particles.velocity_m_s[i] = scratch[i] + xsph_factor * sum;
   }

@@ -20,7 +20,7 @@ void compute_non_pressure_accelerations(const ParticleSet& particles, const Step
 
 // XSPH (Monaghan 1989): v_i += eps sum_j m_j / rho_ij (v_j - v_i) W_ij, from the velocities before
 // the update (a copy), rho_ij as above. eps = 0 leaves v unchanged.
-void apply_xsph(ParticleSet& particles, const StepPairs& pairs, double xsph_factor,
-                std::vector<Vec3>& scratch);
+void apply_xsph(ParticleSet& particles, const StepPairs& pairs, const Kernel& kernel,
+                double xsph_factor, std::vector<Vec3>& scratch);
 
 }  // namespace gsph::sph

@@ -3,12 +3,12 @@
 namespace gsph::sph {
 
 namespace {
-// W and grad W of every pair from one distance per pair (Kernel::value and Kernel::gradient would
-// each take the norm): grad_i W = dW/dr(q) / r * r_ij, zero at r = 0 and beyond the support,
-// exactly as Kernel::gradient computes it.
+// grad W (and W if `w` is given) of every pair from one distance per pair (Kernel::value and
+// Kernel::gradient would each take the norm): grad_i W = dW/dr(q) / r * r_ij, zero at r = 0 and
+// beyond the support, exactly as Kernel::gradient computes it.
 void fill_pairs(const NeighborList& list, const Kernel& kernel, std::span<const Vec3> queries,
-                std::span<const Vec3> points, std::vector<double>& w, std::vector<Vec3>& grad_w) {
-  w.resize(list.indices.size());
+                std::span<const Vec3> points, std::vector<double>* w, std::vector<Vec3>& grad_w) {
+  if (w != nullptr) w->resize(list.indices.size());
   grad_w.resize(list.indices.size());
   const std::size_t n = list.query_count();
   const double h = kernel.support_radius_m();
@@ -19,7 +19,7 @@ void fill_pairs(const NeighborList& list, const Kernel& kernel, std::span<const 
       const Vec3 r_ij = x_i - points[list.indices[k]];
       const double r = r_ij.norm();
       const double q = r / h;
-      w[k] = kernel.value(r);
+      if (w != nullptr) (*w)[k] = kernel.value(r);
       grad_w[k] = (q >= 1.0 || r <= 1e-12 * h) ? Vec3::Zero() : Vec3((kernel.derivative(q) / r) * r_ij);
     }
   }
@@ -29,9 +29,9 @@ void fill_pairs(const NeighborList& list, const Kernel& kernel, std::span<const 
 void compute_pair_kernels(PairKernels& pairs, const Kernel& kernel,
                           std::span<const Vec3> fluid_positions_m,
                           std::span<const Vec3> boundary_positions_m, const Neighborhood& neighbors) {
-  fill_pairs(neighbors.fluid, kernel, fluid_positions_m, fluid_positions_m, pairs.fluid_w,
+  fill_pairs(neighbors.fluid, kernel, fluid_positions_m, fluid_positions_m, nullptr,
              pairs.fluid_grad_w);
-  fill_pairs(neighbors.boundary, kernel, fluid_positions_m, boundary_positions_m, pairs.boundary_w,
+  fill_pairs(neighbors.boundary, kernel, fluid_positions_m, boundary_positions_m, &pairs.boundary_w,
              pairs.boundary_grad_w);
 }
 

@@ -11,9 +11,10 @@
 
 namespace gsph::sph {
 
+// Fluid pairs keep only the gradient (read by every solver iteration); their W is needed once per
+// step (densities) and is evaluated there from the positions, which saves 8 bytes per pair.
 struct PairKernels {
-  std::vector<double> fluid_w;        // [fluid pairs] W(|x_i - x_j|), aligned with neighbors.fluid
-  std::vector<Vec3> fluid_grad_w;     // [fluid pairs] grad_i W(x_i - x_j)
+  std::vector<Vec3> fluid_grad_w;     // [fluid pairs] grad_i W(x_i - x_j), aligned with neighbors.fluid
   std::vector<double> boundary_w;     // [boundary pairs] W(|x_i - x_b|), aligned with neighbors.boundary
   std::vector<Vec3> boundary_grad_w;  // [boundary pairs] grad_i W(x_i - x_b)
 };
