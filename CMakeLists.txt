@@ -16,6 +16,12 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(GSPH_WERROR)
   add_compile_options(-Werror)
 endif()
+# AddressSanitizer + UndefinedBehaviorSanitizer build (scripts/sanitize.sh): any report aborts.
+option(GSPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(GSPH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -1,9 +1,17 @@
 #!/usr/bin/env bash
-# Build + every test: installs dependencies, builds (Release, asserts on), runs ctest.
+# Build + every test: installs dependencies, builds (Release, asserts on), runs ctest, then the
+# AddressSanitizer + UBSan build of the unit tests and fuzz-corpus replays (scripts/sanitize.sh).
+# GSPH_SKIP_SANITIZE=1 leaves the sanitizer pass out (it adds a second build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
 bash scripts/build.sh
-cd build
-# Cases labelled known_failure (open defects, see README "Status") run with `ctest -L known_failure`.
-ctest --output-on-failure -j "$(nproc)" -LE known_failure "$@"
+(
+  cd build
+  # Cases labelled known_failure (open defects, see README "Status") run with `ctest -L known_failure`.
+  ctest --output-on-failure -j "$(nproc)" -LE known_failure "$@"
+)
+if [ "${GSPH_SKIP_SANITIZE:-0}" != 1 ]; then
+  echo "test.sh: AddressSanitizer + UndefinedBehaviorSanitizer pass (scripts/sanitize.sh)"
+  bash scripts/sanitize.sh
+fi

@@ -34,7 +34,8 @@ inline void expect_bitwise_equal(const GaussianCloud& a, const GaussianCloud& b)
   EXPECT_EQ(a.has_normals, b.has_normals);
   auto same = [](const std::vector<float>& x, const std::vector<float>& y, const char* name) {
     ASSERT_EQ(x.size(), y.size()) << name;
-    EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(float))) << name;
+    // memcmp of an empty vector's data() (null) is undefined: compare only what is there.
+    if (!x.empty()) EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(float))) << name;
   };
   same(a.position, b.position, "position");
   same(a.normal, b.normal, "normal");
