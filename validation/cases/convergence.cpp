@@ -37,6 +37,8 @@ ConvergenceMetrics measure_convergence(long step) {
     if (stats.step == step) {
       m.divergence_history_percent = stats.divergence.history_percent;
       m.density_history_percent = stats.density.history_percent;
+      m.divergence_initial_percent = stats.divergence.initial_error_percent;
+      m.density_initial_percent = stats.density.initial_error_percent;
     }
   }
   return m;
@@ -63,12 +65,17 @@ CaseResult run_convergence(const CaseOptions& options) {
     r.report(k + "first_error_percent", history.empty() ? 0 : history.front(), "after iteration 1");
   }
   if (!options.report_dir.empty()) {
+    // Iteration 0: the error the solve starts from (after the warm start).
     std::string csv = "solve,iteration,error_percent\n";
     char line[96];
+    std::snprintf(line, sizeof line, "divergence,0,%.9g\n", m.divergence_initial_percent);
+    csv += line;
     for (std::size_t k = 0; k < m.divergence_history_percent.size(); ++k) {
       std::snprintf(line, sizeof line, "divergence,%zu,%.9g\n", k + 1, m.divergence_history_percent[k]);
       csv += line;
     }
+    std::snprintf(line, sizeof line, "density,0,%.9g\n", m.density_initial_percent);
+    csv += line;
     for (std::size_t k = 0; k < m.density_history_percent.size(); ++k) {
       std::snprintf(line, sizeof line, "density,%zu,%.9g\n", k + 1, m.density_history_percent[k]);
       csv += line;

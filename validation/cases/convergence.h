@@ -10,6 +10,8 @@ namespace gsph::validation {
 struct ConvergenceMetrics {
   std::vector<double> divergence_history_percent;  // after each iteration, step 120
   std::vector<double> density_history_percent;
+  double divergence_initial_percent = 0;  // before the first iteration (after the warm start)
+  double density_initial_percent = 0;
   double divergence_tolerance_percent = 0, density_tolerance_percent = 0;
 };
 
