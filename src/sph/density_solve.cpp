@@ -25,11 +25,13 @@ double predicted_error_percent(const ParticleSet& particles, const StepPairs& pa
 // With e_i = rho*_i - rho0 the stiffness is q_i = e_i / dt^2 * factor_i = kappa_i / rho_i of BK17
 // Eq. 9, and v_i -= dt * sum_j m_j (q_i + q_j) gradW_ij (Eq. 10 over rho_i) removes e_i in the
 // own-particle approximation. q has the units of p / rho^2, independent of dt.
-// Pressures >= 0 with compression-only errors make this a complementarity problem; the iteration
-// is projected Jacobi on the accumulated stiffness: total_i <- max(total_i + omega q_i, 0), so a
-// warm start that pushed too hard is taken back (expansion, e_i < 0, lowers a positive pressure).
-// Clamping each increment at zero instead would let the warm-started sum only grow from step to
-// step (a ratchet that drives a resting column unstable: measured on the hydrostatic case).
+// Pressures >= 0 with compression-only errors make this a complementarity problem. Both updates
+// (sph/jacobi_update.h) keep total_i = max(total_i + omega q_i, 0). The projected update uses the
+// signed e_i, so expansion lowers a positive pressure and the iteration converges to the
+// complementarity solution (the direct solve's). The compression-only update uses max(e_i, 0):
+// stable at omega = 1, but a pressure never drops within a step, so its warm start must be a
+// fraction (0.5): with the full sum it ratchets up from step to step (measured on the hydrostatic
+// case: the largest speed in the last 0.3 s of the run 0.14 m/s, against 0.04 m/s with 0.5).
 SolveReport solve_density(ParticleSet& particles, const StepPairs& pairs,
                           std::span<const double> factor, double dt_s, double rest_density_kg_m3,
                           const DensitySolveSettings& settings, SolveScratch& scratch) {
