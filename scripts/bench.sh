@@ -8,11 +8,15 @@
 #   N        runs per case (default 3); min and median are reported
 #   --set    passed on to every `gsph run` (e.g. covariance.enabled=false) and noted in the report
 #   --report-only  rewrites the report from the records of earlier runs (runs/bench/records.jsonl)
+# OpenMP threads sleep at barriers (OMP_WAIT_POLICY=passive unless set): on a shared machine the
+# default spinning keeps a core busy while the other thread waits for its time slice (measured on
+# the 59k scene under load 4-6 on 2 cores: 250-290 ms per step spinning, 86-92 ms passive).
 # GSPH_BUILD_DIR=dir builds only the gsph target there instead of scripts/build.sh's full build;
 # GSPH_BENCH_REPORT=file writes the table there instead of results/performance.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
 cases=()
 end_time=""
 repeat=3
@@ -110,7 +114,7 @@ print("%s run %d: %d steps, %.1f ms/step, %.3f M particle-steps/s (load before: 
 done
 
 /usr/bin/python3 - "$records" "${end_time:-per case, see the simulated s column}" "$(nproc)" "${overrides[*]:-}" \
-  "${OMP_NUM_THREADS:-default (one per core)}" > "$report" <<'EOF'
+  "${OMP_NUM_THREADS:-default (one per core)}, OMP_WAIT_POLICY=$OMP_WAIT_POLICY" > "$report" <<'EOF'
 import json, statistics, sys
 records = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
 end_time, cores, overrides, threads = sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5]
