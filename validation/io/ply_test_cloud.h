@@ -35,7 +35,9 @@ inline void expect_bitwise_equal(const GaussianCloud& a, const GaussianCloud& b)
   auto same = [](const std::vector<float>& x, const std::vector<float>& y, const char* name) {
     ASSERT_EQ(x.size(), y.size()) << name;
     // memcmp of an empty vector's data() (null) is undefined: compare only what is there.
-    if (!x.empty()) EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(float))) << name;
+    if (!x.empty()) {
+      EXPECT_EQ(0, std::memcmp(x.data(), y.data(), x.size() * sizeof(float))) << name;
+    }
   };
   same(a.position, b.position, "position");
   same(a.normal, b.normal, "normal");
