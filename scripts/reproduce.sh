@@ -4,6 +4,9 @@
 # reference. The exit status is the validation's (or the figure run's when only that fails).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Waiting OpenMP threads sleep instead of spinning: spinning barriers cost about 3x on a shared or
+# oversubscribed machine (measured, results/performance.md); set OMP_WAIT_POLICY to override.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 started=$(date +%s)
 bash scripts/deps.sh
 bash scripts/build.sh

@@ -4,6 +4,9 @@
 # (e.g. --set time.end_time_s=0.5, or another -o DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Waiting OpenMP threads sleep instead of spinning: spinning barriers cost about 3x on a shared or
+# oversubscribed machine (measured, results/performance.md); set OMP_WAIT_POLICY to override.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 bash scripts/deps.sh
 bash scripts/build.sh
 out=runs/default

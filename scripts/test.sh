@@ -4,6 +4,9 @@
 # GSPH_SKIP_SANITIZE=1 leaves the sanitizer pass out (it adds a second build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Waiting OpenMP threads sleep instead of spinning: spinning barriers cost about 3x on a shared or
+# oversubscribed machine (measured, results/performance.md); set OMP_WAIT_POLICY to override.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 bash scripts/deps.sh
 bash scripts/build.sh
 (
