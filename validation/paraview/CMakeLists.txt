@@ -17,7 +17,8 @@ set_tests_properties(ParaView.OpensSeriesAndArchive PROPERTIES FIXTURES_REQUIRED
                      LABELS unit TIMEOUT 300)
 if(XVFB_RUN)
   add_test(NAME ParaView.RendersPointGaussianFrame
-           COMMAND ${XVFB_RUN} -a ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/render_frame.py ${sample_dir}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/with_xvfb.sh ${PVPYTHON}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/render_frame.py ${sample_dir}
                    ${sample_dir}/paraview_frame.png)
   set_tests_properties(ParaView.RendersPointGaussianFrame PROPERTIES
                        FIXTURES_REQUIRED paraview_sample LABELS unit TIMEOUT 300)
