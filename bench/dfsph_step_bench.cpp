@@ -41,13 +41,9 @@ gsph::sim::CaseSettings dam_break_case(long n_target) {
   return s;
 }
 
-void BM_DfsphStep(benchmark::State& state) {
-  const int threads = 2;
-  omp_set_num_threads(threads);
-  const double before = resident_bytes();
-  gsph::sim::Simulation simulation(dam_break_case(state.range(0)));
-  for (int k = 0; k < 5; ++k) simulation.step();
-  const double memory = resident_bytes() - before;
+// Times one simulation step per benchmark iteration and sets the counters every case reports;
+// returns the fluid particle count.
+double time_steps(benchmark::State& state, gsph::sim::Simulation& simulation) {
   double density_iterations = 0, divergence_iterations = 0;
   long steps = 0;
   for (auto _ : state) {
@@ -58,11 +54,22 @@ void BM_DfsphStep(benchmark::State& state) {
   }
   const double n = static_cast<double>(simulation.fluid().size());
   state.counters["particles"] = n;
-  state.counters["boundary_particles"] = static_cast<double>(simulation.boundary()->size());
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * static_cast<double>(steps), benchmark::Counter::kIsRate);
   state.counters["density_iterations"] = density_iterations / steps;
   state.counters["divergence_iterations"] = divergence_iterations / steps;
+  return n;
+}
+
+void BM_DfsphStep(benchmark::State& state) {
+  const int threads = 2;
+  omp_set_num_threads(threads);
+  const double before = resident_bytes();
+  gsph::sim::Simulation simulation(dam_break_case(state.range(0)));
+  for (int k = 0; k < 5; ++k) simulation.step();
+  const double memory = resident_bytes() - before;
+  const double n = time_steps(state, simulation);
+  state.counters["boundary_particles"] = static_cast<double>(simulation.boundary()->size());
   state.counters["bytes_per_particle"] = memory / n;
   state.SetLabel("dam break, Akinci walls, seed none (lattice), " + std::to_string(threads) + " threads");
 }
@@ -79,20 +86,7 @@ void BM_ReferenceDamBreakStep(benchmark::State& state) {
       gsph::sim::load_case(std::string(GSPH_SOURCE_DIR) + "/cases/bench/" + name + ".json", {});
   gsph::sim::Simulation simulation(settings);
   while (simulation.time_s() < 0.1) simulation.step();
-  double density_iterations = 0, divergence_iterations = 0;
-  long steps = 0;
-  for (auto _ : state) {
-    const gsph::sim::StepStats& s = simulation.step();
-    density_iterations += s.density.iterations;
-    divergence_iterations += s.divergence.iterations;
-    ++steps;
-  }
-  const double n = static_cast<double>(simulation.fluid().size());
-  state.counters["particles"] = n;
-  state.counters["particle_steps_per_s"] =
-      benchmark::Counter(n * static_cast<double>(steps), benchmark::Counter::kIsRate);
-  state.counters["density_iterations"] = density_iterations / steps;
-  state.counters["divergence_iterations"] = divergence_iterations / steps;
+  time_steps(state, simulation);
   state.SetLabel(name + ", seed none (lattice), " + std::to_string(threads) + " threads");
 }
 

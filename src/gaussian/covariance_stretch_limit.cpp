@@ -39,7 +39,9 @@ std::size_t limit_covariance_stretch(ParticleSet& particles, const std::vector<M
     Mat3& sigma = particles.covariance_m2[i];
     const Eigen::SelfAdjointEigenSolver<Mat3> eigen(sigma);
     Vec3 lambda = eigen.eigenvalues();  // ascending
-    const Principal old = principal_of(before[i]);
+    const double limit2 = limit.max_anisotropy * limit.max_anisotropy;
+    if (lambda[2] <= axis_limit * axis_limit && lambda[0] * limit2 >= lambda[2]) continue;
+    const Principal old = principal_of(before[i]);  // only beyond the absolute bounds
     const double largest_cap = std::max(axis_limit * axis_limit, old.largest_variance);
     const double anisotropy_cap = std::max(limit.max_anisotropy, old.anisotropy);
     const bool too_long = lambda[2] > largest_cap;

@@ -44,10 +44,9 @@ SolveReport solve_density(ParticleSet& particles, const StepPairs& pairs,
   const double tolerance = settings.max_density_error_percent;
   double error = predicted_error_percent(particles, pairs, dt_s, rest_density_kg_m3, scratch);
   std::vector<double>& total = particles.kappa_density;
-  const bool compression_only = settings.update == JacobiUpdate::compression_only;
   if (settings.warm_start_factor > 0) {
     for (std::size_t i = 0; i < n; ++i) {
-      const bool warm = !compression_only || scratch.source[i] > 0;
+      const bool warm = warm_starts(settings.update, scratch.source[i]);
       total[i] = warm ? settings.warm_start_factor * std::max(total[i], 0.0) : 0.0;
     }
     apply_stiffness_to_velocities(particles, pairs, total, dt_s);
@@ -61,7 +60,7 @@ SolveReport solve_density(ParticleSet& particles, const StepPairs& pairs,
          report.iterations < settings.max_iterations) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      const double e_i = compression_only ? std::max(scratch.source[i], 0.0) : scratch.source[i];
+      const double e_i = increment_source(settings.update, scratch.source[i]);
       const double q_i = omega * e_i * inverse_dt2 * factor[i];  // BK17 Eq. 9 / rho_i
       const double projected = std::max(total[i] + q_i, 0.0);
       scratch.stiffness[i] = projected - total[i];

@@ -50,7 +50,6 @@ SolveReport solve_divergence(ParticleSet& particles, const StepPairs& pairs,
   double error = clamped_rate_error_percent(particles, pairs, dt_s, rest_density_kg_m3,
                                             settings.min_neighbors, scratch);
   std::vector<double>& total = particles.kappa_divergence;
-  const bool compression_only = settings.update == JacobiUpdate::compression_only;
   if (settings.warm_start_factor > 0) {
     // No warm start for neighbour-deficient particles: the solve does not act on them.
     const NeighborList& fluid = pairs.neighbors.fluid;
@@ -58,7 +57,7 @@ SolveReport solve_divergence(ParticleSet& particles, const StepPairs& pairs,
     for (std::size_t i = 0; i < n; ++i) {
       const int count = static_cast<int>(fluid.count(static_cast<Index>(i)) +
                                          boundary.count(static_cast<Index>(i)));
-      const bool warm = count >= settings.min_neighbors && (!compression_only || scratch.source[i] > 0);
+      const bool warm = count >= settings.min_neighbors && warm_starts(settings.update, scratch.source[i]);
       total[i] = warm ? settings.warm_start_factor * std::max(total[i], 0.0) : 0.0;
     }
     apply_stiffness_to_velocities(particles, pairs, total, dt_s);
@@ -72,7 +71,7 @@ SolveReport solve_divergence(ParticleSet& particles, const StepPairs& pairs,
          report.iterations < settings.max_iterations) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
-      const double s_i = compression_only ? std::max(scratch.source[i], 0.0) : scratch.source[i];
+      const double s_i = increment_source(settings.update, scratch.source[i]);
       const double q_i = omega * s_i / dt_s * factor[i];  // BK17 Eq. 12 / rho_i
       const double projected = std::max(total[i] + q_i, 0.0);
       scratch.stiffness[i] = projected - total[i];

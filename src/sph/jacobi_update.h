@@ -1,5 +1,6 @@
 // How a DFSPH solve turns each particle's error into a stiffness increment (both solves share it).
 #pragma once
+#include <algorithm>
 
 namespace gsph::sph {
 
@@ -12,5 +13,15 @@ enum class JacobiUpdate {
   // so expansion lowers a positive stiffness (a complementarity solve, see density_solve.cpp).
   projected,
 };
+
+// The error a particle's stiffness increment is computed from (signed error or rate e_i).
+inline double increment_source(JacobiUpdate update, double e_i) {
+  return update == JacobiUpdate::compression_only ? std::max(e_i, 0.0) : e_i;
+}
+
+// Whether last step's stiffness is reused as the warm start of a particle with error e_i.
+inline bool warm_starts(JacobiUpdate update, double e_i) {
+  return update != JacobiUpdate::compression_only || e_i > 0;
+}
 
 }  // namespace gsph::sph
