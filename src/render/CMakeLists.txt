@@ -3,6 +3,9 @@ add_library(gsph_render
   projection.cpp
   color_correction.cpp
   rasterizer.cpp
+  splat.cpp
+  tile_bins.cpp
+  tile_compositing.cpp
   png_image.cpp
   render_settings.cpp
 )

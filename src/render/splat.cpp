@@ -1,0 +1,52 @@
+// Per-Gaussian compositing data and its tile footprint (see splat.h).
+#include "render/splat.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gsph::render {
+namespace {
+
+// The tiles [begin, end) holding the pixels [floor(centre - reach), ceil(centre + reach)],
+// narrowed from [begin, end). A reach that is not finite (a degenerate conic) narrows nothing.
+void narrow_tile_span(double centre_px, double reach_px, int& begin, int& end) {
+  if (!std::isfinite(reach_px)) return;
+  const double first_tile = std::floor(std::floor(centre_px - reach_px) / kTileSize);
+  const double last_tile = std::floor(std::ceil(centre_px + reach_px) / kTileSize);
+  if (first_tile > begin) begin = first_tile >= end ? end : int(first_tile);
+  if (last_tile + 1 < end) end = last_tile + 1 <= begin ? begin : int(last_tile + 1);
+}
+
+}  // namespace
+
+PreparedSplat prepare_splat(const ProjectedGaussian& g, const Eigen::Vector3f& color) {
+  PreparedSplat prepared;
+  Splat& s = prepared.splat;
+  s = {g.x_px, g.y_px, g.conic_xx, g.conic_xy, g.conic_yy, g.opacity, 0, color, 0, -1};
+  SplatFootprint& footprint = prepared.footprint;
+  footprint = {g.depth_m, 0, 0, 0, 0};
+  s.skip_below = std::log(kMinAlpha / g.opacity) - 1e-3f;
+  const float q_limit = -2.0f * s.skip_below;
+  if (!(q_limit > 0.0f)) return prepared;  // opacity <= 1/255: contributes nowhere
+
+  // The ellipse Q <= q_limit spans dx^2 <= q_limit c / det, dy^2 <= q_limit a / det (det of the
+  // conic [a b; b c]). det in double: the float products are exact there, no cancellation.
+  const double det = double(g.conic_xx) * g.conic_yy - double(g.conic_xy) * g.conic_xy;
+  const double reach_x = std::sqrt(q_limit * g.conic_yy / det) + 1.0;
+  const double reach_y = std::sqrt(q_limit * g.conic_xx / det) + 1.0;
+  // A NaN reach (degenerate conic) gives all rows: std::max/min return their first argument.
+  s.y_min = int(std::max(-1.0, std::floor(g.y_px - reach_y)));
+  s.y_max = int(std::min(double(1 << 30), std::ceil(g.y_px + reach_y)));
+
+  // Tiles outside this box hold no pixel with alpha >= 1/255, so leaving them out changes no pixel.
+  int x_begin = g.tiles.x_begin, x_end = g.tiles.x_end, y_begin = g.tiles.y_begin, y_end = g.tiles.y_end;
+  narrow_tile_span(g.x_px, reach_x, x_begin, x_end);
+  narrow_tile_span(g.y_px, reach_y, y_begin, y_end);
+  footprint.x_begin = std::uint16_t(x_begin);
+  footprint.x_end = std::uint16_t(x_end);
+  footprint.y_begin = std::uint16_t(y_begin);
+  footprint.y_end = std::uint16_t(y_end);
+  return prepared;
+}
+
+}  // namespace gsph::render

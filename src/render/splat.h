@@ -1,0 +1,39 @@
+// What compositing needs of one projected Gaussian, prepared once per frame: its conic, opacity,
+// colour and the exponent below which it is skipped, and for binning its depth and the tiles it can
+// reach (the 3DGS tile rectangle of Kerbl et al. 2023, getRect, narrowed to its alpha >= 1/255 box).
+#pragma once
+#include <Eigen/Dense>
+#include <cstdint>
+
+#include "render/projection.h"
+
+namespace gsph::render {
+
+// The pixel-skipping fields only avoid work that would have no effect: alpha >= 1/255 needs
+// power >= ln(1/(255 o)), i.e. Q = d^T conic d <= 2 ln(255 o). With 1e-3 of margin on the exponent
+// (float exp and log are good to ~1e-7 relative), pixels beyond it are skipped exactly as the
+// reference skips them. 48 bytes, so that a tile's list of them streams through the cache.
+struct Splat {
+  float x_px, y_px, conic_xx, conic_xy, conic_yy, opacity;
+  float skip_below;  // exponent: ln(1/(255 o)) - 1e-3; -2 skip_below (exact in float) is the Q limit
+  Eigen::Vector3f color;
+  int y_min, y_max;  // rows the ellipse Q <= -2 skip_below reaches (+1 px for rounding this bound)
+};
+
+// Tiles [x_begin, x_end) x [y_begin, y_end) a splat is binned into; empty when it contributes
+// nowhere. 16-bit tile indices (images up to 1 048 560 px a side; rasterize checks).
+struct SplatFootprint {
+  float depth_m;  // view-space z > 0.2 m, the front-to-back sort key
+  std::uint16_t x_begin, y_begin, x_end, y_end;
+  bool empty() const { return x_end <= x_begin || y_end <= y_begin; }
+};
+
+struct PreparedSplat {
+  Splat splat;
+  SplatFootprint footprint;
+};
+
+// `g` visible (project_gaussian's result); `color` its display colour.
+PreparedSplat prepare_splat(const ProjectedGaussian& g, const Eigen::Vector3f& color);
+
+}  // namespace gsph::render
