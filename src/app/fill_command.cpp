@@ -40,6 +40,11 @@ int run_fill(const FillCommandOptions& options) {
                settings.prepare.min_opacity, prepared.scale,
                gaussian::fill_mode_name(settings.filling.mode), filled.surface_kept,
                filled.seeded, settings.particle_radius_m);
+  if (settings.filling.mode == gaussian::FillMode::solid)
+    std::fprintf(stderr,
+                 "solid filling: %zu buried Gaussians replaced by seeds, exterior sealed at %.4g m "
+                 "from the Gaussians\n",
+                 filled.buried_dropped, filled.sealing_distance_m);
   if (settings.relaxation.enabled) {
     gaussian::RelaxationFluid fluid;
     fluid.particle_radius_m = settings.particle_radius_m;

@@ -91,6 +91,7 @@ ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settin
       rep.exterior_nodes = solid.exterior_nodes;
       rep.enclosed_nodes = solid.enclosed_nodes;
       rep.buried_dropped = solid.buried_gaussians;
+      rep.sealing_distance_m = solid.sealing_distance_m;
       on_outer_surface = std::move(solid.on_outer_surface);
     }
   }

@@ -65,6 +65,7 @@ struct FillReport {
   std::size_t exterior_nodes = 0;  // solid: reached by the flood fill
   std::size_t enclosed_nodes = 0;  // solid: neither band nor exterior (0: the band has a leak)
   std::size_t buried_dropped = 0;  // solid: trained Gaussians inside the volume, replaced by seeds
+  double sealing_distance_m = 0;   // solid: lattice points this near a Gaussian stop the exterior
 };
 
 // The filled set: the kept surface Gaussians first (input order, trained Sigma, seeded = 0; in

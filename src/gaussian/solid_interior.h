@@ -1,7 +1,10 @@
 // The seeds of the solid filling: the smoothed-opacity field on the coarse grid marks the surface
-// band, a flood fill finds the exterior, and the seed-lattice points that are not exterior and lie
-// at least a margin behind the tangent planes of their nearest surface Gaussians become seeds
-// (each Gaussian's outward normal: its shortest axis if flat, oriented towards the exterior).
+// band and a flood fill finds the exterior; a second flood fill on the seed lattice carries the
+// exterior through the band up to the Gaussians. Lattice points that are not exterior and lie at
+// least a margin inside the outer surface become seeds: deep ones by their distance from the
+// exterior, shallow ones by their depth behind the tangent planes of the nearest outer Gaussians
+// (normal: the shortest axis if flat and facing the exterior) or behind the nearest one's distance
+// from the exterior.
 #pragma once
 #include <cstdint>
 #include <span>
@@ -23,11 +26,12 @@ struct SolidInteriorParameters {
 
 struct SolidInteriorSeeds {
   std::vector<Vec3> positions;  // lattice order, z slowest
-  // Per surface Gaussian: 1 if it lies on the outer surface (within the neighbour radius plus one
-  // grid diagonal of the exterior), 0 if it is buried inside the volume (a trained 3DGS scene has
-  // such Gaussians inside objects). Only outer ones bound the seeds.
+  // Per surface Gaussian: 1 if it lies on the outer surface (among the nearest Gaussians of an
+  // exterior lattice point), 0 if it is buried inside the volume (a trained 3DGS scene has such
+  // Gaussians inside objects). Only outer ones bound the seeds.
   std::vector<std::uint8_t> on_outer_surface;
   std::size_t buried_gaussians = 0;
+  double sealing_distance_m = 0;  // lattice points this near a Gaussian close the exterior fill
   std::size_t grid_nodes = 0;
   std::size_t band_nodes = 0;
   std::size_t exterior_nodes = 0;

@@ -223,10 +223,9 @@ CaseResult run_filling_ablation(const CaseOptions& options) {
                                           gaussian::PrepareSettings{});
   const std::vector<AblationVariantResult> donut_rows =
       run_ablation_scene(donut, density_only, options.report_dir);
-  // Not judged yet: the trained donut has Gaussians all through its tube, and at this r the
-  // surface band spans the whole tube, so they are taken as outer surface and their unoriented
-  // normals reject seeds (measured bulk mean 0.81). Reported until the inside test handles them.
-  add_metrics(result, donut_rows, false);
+  // The trained donut has Gaussians all through its tube; the solid fill replaces the buried
+  // ones by seeds, so its bulk starts at rest density too.
+  add_metrics(result, donut_rows, true);
   rows.insert(rows.end(), donut_rows.begin(), donut_rows.end());
 
   if (!options.report_dir.empty()) write_summary_csv(rows, options.report_dir);

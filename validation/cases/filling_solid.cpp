@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "gaussian/point_kd_tree.h"
 #include "gaussian/prepare.h"
@@ -54,6 +55,46 @@ ShapeFillMetrics measure_shape_fill(const TestShape& shape, const ParticleSet& f
 }
 
 namespace {
+
+// The donut's extent about its thin axis (through the bounding-box centre): radial [r_in, r_out]
+// and axial [lo, hi] over all its Gaussians.
+struct DonutEnvelope {
+  Vec3 centre_m = Vec3::Zero();
+  int axis = 2;
+  double radial_min_m = std::numeric_limits<double>::infinity(), radial_max_m = 0;
+  double axial_min_m = std::numeric_limits<double>::infinity();
+  double axial_max_m = -std::numeric_limits<double>::infinity();
+
+  double radial(const Vec3& x) const {
+    Vec3 d = x - centre_m;
+    d[axis] = 0;
+    return d.norm();
+  }
+  bool contains(const Vec3& x) const {
+    const double rho = radial(x), z = x[axis] - centre_m[axis];
+    return rho >= radial_min_m && rho <= radial_max_m && z >= axial_min_m && z <= axial_max_m;
+  }
+  double elliptic_torus_volume_m3() const {  // Pappus: 2 pi R_centre x pi a b
+    const double a = 0.5 * (radial_max_m - radial_min_m), b = 0.5 * (axial_max_m - axial_min_m);
+    return 2 * std::numbers::pi * 0.5 * (radial_max_m + radial_min_m) * std::numbers::pi * a * b;
+  }
+};
+
+DonutEnvelope donut_envelope(const ParticleSet& scene) {
+  DonutEnvelope e;
+  Vec3 lo, hi;
+  gaussian::bounding_box(scene, lo, hi);
+  e.centre_m = 0.5 * (lo + hi);
+  (hi - lo).minCoeff(&e.axis);
+  for (const Vec3& x : scene.position_m) {
+    const double rho = e.radial(x), z = x[e.axis] - e.centre_m[e.axis];
+    e.radial_min_m = std::min(e.radial_min_m, rho);
+    e.radial_max_m = std::max(e.radial_max_m, rho);
+    e.axial_min_m = std::min(e.axial_min_m, z);
+    e.axial_max_m = std::max(e.axial_max_m, z);
+  }
+  return e;
+}
 
 bool bitwise_equal(const ParticleSet& a, const ParticleSet& b) {
   if (a.size() != b.size()) return false;
@@ -141,6 +182,22 @@ CaseResult run_filling_solid(const CaseOptions&) {
   const ParticleSet filled = gaussian::fill_scene(scene, gaussian::FillingSettings{}, r, &fill);
   result.at_least("donut.solid_seeds", double(fill.seeded), 1,
                   "the real scene has an enclosed interior that the solid mode fills");
+  const DonutEnvelope envelope = donut_envelope(scene);
+  std::size_t in_hole = 0, beyond_extent = 0;
+  for (std::size_t i = 0; i < filled.size(); ++i) {
+    if (!filled.seeded[i]) continue;
+    in_hole += envelope.radial(filled.position_m[i]) < envelope.radial_min_m ? 1 : 0;
+    beyond_extent += envelope.contains(filled.position_m[i]) ? 0 : 1;
+  }
+  result.at_most("donut.seeds_in_the_hole", double(in_hole), 0,
+                 "no seed nearer the thin axis than every Gaussian of the scene");
+  result.report("donut.seeds_outside_annulus_x_slab", double(beyond_extent),
+                "measured: seeds beyond the radial or axial extent of the scene's Gaussians");
+  result.report("donut.seeded_volume_over_elliptic_torus",
+                double(fill.seeded) * std::pow(2 * r, 3) / envelope.elliptic_torus_volume_m3(),
+                "measured; the torus of elliptic section inscribed in that annulus x slab");
+  result.report("donut.sealing_distance_over_r", fill.sealing_distance_m / r,
+                "99th percentile of the 4th-nearest-Gaussian distance (at least 2r)");
   result.report("donut.gaussians_in_file", double(prep.input_count), "cases/scenes .ply");
   result.report("donut.dropped_opacity_below_0.02", double(prep.dropped_low_opacity), "prepare");
   result.report("donut.surface_kept_voxel", double(fill.surface_kept), "one per 2r cell");
