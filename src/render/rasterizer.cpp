@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <memory>
 
 #include "core/errors.h"
 #include "gaussian/sh_rotation.h"
 #include "gaussian/spherical_harmonics.h"
 #include "render/projection.h"
+#include "render/scratch_array.h"
 #include "render/splat.h"
 #include "render/tile_bins.h"
 #include "render/tile_compositing.h"
@@ -74,10 +74,10 @@ Image rasterize(const ParticleSet& particles, const Camera& camera, const Raster
   GSPH_CHECK(grid.tiles_x <= 0xffff && grid.tiles_y <= 0xffff, "image too large for 16-bit tile indices");
   const ColorContext context = color_context(particles, camera, settings.color_correction);
 
-  // Uninitialised on purpose: splats[i] is written (and read) only where footprints[i] is not empty,
-  // and zeroing ~60 MB per frame at 1M Gaussians would cost more than the projection.
-  const auto splats = std::make_unique_for_overwrite<Splat[]>(n);
-  const auto footprints = std::make_unique_for_overwrite<SplatFootprint[]>(n);
+  // Not zeroed on purpose: splats[i] is written (and read) only where footprints[i] is not empty,
+  // and zeroing ~70 MB per frame at 1M Gaussians would cost more than the projection.
+  ScratchArray<Splat> splats(n);
+  ScratchArray<SplatFootprint> footprints(n);
 #pragma omp parallel for schedule(static)
   for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(n); ++i) {
     const ProjectedGaussian g =
@@ -93,7 +93,7 @@ Image rasterize(const ParticleSet& particles, const Camera& camera, const Raster
     footprints[i] = prepared.footprint;
   }
 
-  TileBins bins = bin_into_tiles({footprints.get(), n}, grid);
+  TileBins bins = bin_into_tiles(footprints.span(), grid);
   Image image;
   image.width_px = camera.width_px;
   image.height_px = camera.height_px;

@@ -22,21 +22,23 @@ void narrow_tile_span(double centre_px, double reach_px, int& begin, int& end) {
 PreparedSplat prepare_splat(const ProjectedGaussian& g, const Eigen::Vector3f& color) {
   PreparedSplat prepared;
   Splat& s = prepared.splat;
-  s = {g.x_px, g.y_px, g.conic_xx, g.conic_xy, g.conic_yy, g.opacity, 0, color, 0, -1};
+  s = {g.x_px, g.y_px, g.conic_xx, g.conic_xy, g.conic_yy, g.opacity, 0, color, 0, 0, -1, -1};
   SplatFootprint& footprint = prepared.footprint;
   footprint = {g.depth_m, 0, 0, 0, 0};
   s.skip_below = std::log(kMinAlpha / g.opacity) - 1e-3f;
   const float q_limit = -2.0f * s.skip_below;
   if (!(q_limit > 0.0f)) return prepared;  // opacity <= 1/255: contributes nowhere
 
-  // The ellipse Q <= q_limit spans dx^2 <= q_limit c / det, dy^2 <= q_limit a / det (det of the
-  // conic [a b; b c]). det in double: the float products are exact there, no cancellation.
-  const double det = double(g.conic_xx) * g.conic_yy - double(g.conic_xy) * g.conic_xy;
-  const double reach_x = std::sqrt(q_limit * g.conic_yy / det) + 1.0;
-  const double reach_y = std::sqrt(q_limit * g.conic_xx / det) + 1.0;
-  // A NaN reach (degenerate conic) gives all rows: std::max/min return their first argument.
-  s.y_min = int(std::max(-1.0, std::floor(g.y_px - reach_y)));
-  s.y_max = int(std::min(double(1 << 30), std::ceil(g.y_px + reach_y)));
+  // The ellipse's constants (splat.h) in double from the float conic: the products are exact
+  // there, so det has no cancellation even for needle-like splats.
+  const double a = g.conic_xx, b = g.conic_xy, c = g.conic_yy;
+  const double det = a * c - b * b;
+  const double reach_x = std::sqrt(q_limit * c / det) + 1.0;
+  const double reach_y = std::sqrt(q_limit * a / det) + 1.0;
+  s.reach_y_px = float(reach_y);
+  s.span_slope = float(b / a);
+  s.span_quadratic = float(-det / (a * a));
+  s.span_constant = float(q_limit / a);
 
   // Tiles outside this box hold no pixel with alpha >= 1/255, so leaving them out changes no pixel.
   int x_begin = g.tiles.x_begin, x_end = g.tiles.x_end, y_begin = g.tiles.y_begin, y_end = g.tiles.y_end;

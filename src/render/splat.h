@@ -10,14 +10,19 @@
 namespace gsph::render {
 
 // The pixel-skipping fields only avoid work that would have no effect: alpha >= 1/255 needs
-// power >= ln(1/(255 o)), i.e. Q = d^T conic d <= 2 ln(255 o). With 1e-3 of margin on the exponent
-// (float exp and log are good to ~1e-7 relative), pixels beyond it are skipped exactly as the
-// reference skips them. 48 bytes, so that a tile's list of them streams through the cache.
+// power >= ln(1/(255 o)), i.e. Q = d^T conic d <= q_limit = 2 ln(255 o). With 1e-3 of margin on the
+// exponent (float exp and log are good to ~1e-7 relative), pixels beyond it are skipped exactly as
+// the reference skips them. The ellipse Q <= q_limit, with d = (x_px - x, y_px - y) and conic
+// [a b; b c], has rows |dy| <= sqrt(q_limit a / det) and in row dy the columns
+// x_px + (b/a) dy +- sqrt(-(det/a^2) dy^2 + q_limit/a); both bounds are widened by 1 px for rounding.
 struct Splat {
   float x_px, y_px, conic_xx, conic_xy, conic_yy, opacity;
-  float skip_below;  // exponent: ln(1/(255 o)) - 1e-3; -2 skip_below (exact in float) is the Q limit
+  float skip_below;  // exponent: ln(1/(255 o)) - 1e-3; q_limit = -2 skip_below (exact in float)
   Eigen::Vector3f color;
-  int y_min, y_max;  // rows the ellipse Q <= -2 skip_below reaches (+1 px for rounding this bound)
+  float reach_y_px;      // sqrt(q_limit a / det) + 1
+  float span_slope;      // b / a
+  float span_quadratic;  // -det / a^2 (< 0)
+  float span_constant;   // q_limit / a
 };
 
 // Tiles [x_begin, x_end) x [y_begin, y_end) a splat is binned into; empty when it contributes

@@ -42,7 +42,7 @@ TileBins bin_into_tiles(std::span<const SplatFootprint> footprints, const TileGr
         }
       }
       bins.begin[n_tiles] = offset;
-      bins.keys.resize(offset);
+      bins.keys = ScratchArray<std::uint64_t>(offset);
     }
     for (std::size_t i = first; i < last; ++i) {
       const SplatFootprint& f = footprints[i];

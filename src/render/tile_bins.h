@@ -9,13 +9,14 @@
 
 #include "core/types.h"
 #include "render/projection.h"
+#include "render/scratch_array.h"
 #include "render/splat.h"
 
 namespace gsph::render {
 
 struct TileBins {
   std::vector<std::size_t> begin;  // [n_tiles + 1] offsets into keys; tile = ty * tiles_x + tx
-  std::vector<std::uint64_t> keys;  // depth_index_key per entry, unsorted within a tile
+  ScratchArray<std::uint64_t> keys;  // depth_index_key per entry, unsorted within a tile
 };
 
 // View depth (> 0.2, so its IEEE bit pattern orders like the value) in the high word, Gaussian

@@ -5,6 +5,15 @@
 #include <cmath>
 
 namespace gsph::render {
+namespace {
+
+// First and last pixel index of a span [low, high], conservatively (truncation is floor for
+// low >= 0, and below 0 the clip to the tile decides; high rounds up by at least ceil), for any
+// float: an infinite or NaN bound gives the whole range.
+int first_pixel(float low) { return int(std::min(float(1 << 30), std::max(-1.0f, low))); }
+int last_pixel(float high) { return int(std::max(-1.0f, std::min(float(1 << 30), high))) + 1; }
+
+}  // namespace
 
 TileState start_tile(int tile_x, int tile_y, int width_px, int height_px) {
   TileState tile;
@@ -26,19 +35,16 @@ void composite_splats(TileState& tile, std::span<const Splat> splats) {
   const int tile_w = tile.x1 - tile.x0;
   for (const Splat& g : splats) {
     if (tile.remaining == 0) return;
-    const float q_limit = -2.0f * g.skip_below;
     const Eigen::Vector3f& c = g.color;
-    for (int y = std::max(tile.y0, g.y_min); y <= std::min(tile.y1 - 1, g.y_max); ++y) {
+    const int y_last = std::min(tile.y1 - 1, last_pixel(g.y_px + g.reach_y_px));
+    for (int y = std::max(tile.y0, first_pixel(g.y_px - g.reach_y_px)); y <= y_last; ++y) {
       const float dy = g.y_px - float(y);
-      // Columns of this row inside Q <= q_limit: a dx^2 + 2 b dy dx + (c dy^2 - q_limit) <= 0,
-      // widened by 1 px for rounding; dx = x_px - x.
-      const float discriminant =
-          g.conic_xy * g.conic_xy * dy * dy - g.conic_xx * (g.conic_yy * dy * dy - q_limit);
-      if (discriminant < 0.0f) continue;
-      const float half_width = std::sqrt(discriminant) / g.conic_xx + 1.0f;
-      const float centre_x = g.x_px + g.conic_xy * dy / g.conic_xx;
-      const int xa = std::max(tile.x0, int(std::max(-1.0f, std::floor(centre_x - half_width))));
-      const int xb = std::min(tile.x1 - 1, int(std::min(float(1 << 30), std::ceil(centre_x + half_width))));
+      const float radicand = g.span_quadratic * dy * dy + g.span_constant;  // row span (splat.h)
+      if (radicand < 0.0f) continue;
+      const float half_width = std::sqrt(radicand) + 1.0f;
+      const float centre_x = g.x_px + g.span_slope * dy;
+      const int xa = std::max(tile.x0, first_pixel(centre_x - half_width));
+      const int xb = std::min(tile.x1 - 1, last_pixel(centre_x + half_width));
       for (int x = xa; x <= xb; ++x) {
         const int p = (y - tile.y0) * tile_w + (x - tile.x0);
         if (tile.done[p]) continue;

@@ -1,4 +1,4 @@
-// Pins render/splat.h and render/tile_bins.h: a splat's footprint and row range hold every pixel
+// Pins render/splat.h and render/tile_bins.h: a splat's footprint and row spans hold every pixel
 // the 3DGS per-pixel rule gives a non-zero alpha (so narrowing the tile rectangle changes no pixel),
 // and binning puts each splat once into each tile of its footprint, sorted front to back.
 #include "render/splat.h"
@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "render/tile_bins.h"
 #include "scene_builders.h"
@@ -52,7 +53,13 @@ TEST(Splat, FootprintHoldsEveryPixelWithNonZeroAlpha) {
               ++checked_pixels;
               const bool in_footprint = tx >= f.x_begin && tx < f.x_end && ty >= f.y_begin && ty < f.y_end;
               ASSERT_TRUE(in_footprint) << "pixel " << x << "," << y << " of a splat at " << g.x_px << "," << g.y_px;
-              ASSERT_TRUE(y >= prepared.splat.y_min && y <= prepared.splat.y_max);
+              // Row and column bounds of composite_splats (splat.h): the lit pixel lies inside both.
+              const Splat& s = prepared.splat;
+              const float dy = s.y_px - float(y);
+              const float radicand = s.span_quadratic * dy * dy + s.span_constant;
+              ASSERT_LE(std::abs(dy), s.reach_y_px);
+              ASSERT_GE(radicand, 0.0f);
+              ASSERT_LE(std::abs(float(x) - (s.x_px + s.span_slope * dy)), std::sqrt(radicand) + 1.0f);
             }
     }
   }
