@@ -52,6 +52,7 @@ Eigen::Vector3f view_dependent_color(const ColorContext& context, std::size_t i)
 // Splats are gathered into tile order in batches of this many, so that a tile whose pixels are all
 // done stops gathering; the batch (12 kB) stays in L1/L2 while it is composited.
 constexpr std::size_t kGatherBatch = 256;
+constexpr std::size_t kPrefetchAhead = 16;
 
 }  // namespace
 
@@ -104,16 +105,22 @@ Image rasterize(const ParticleSet& particles, const Camera& camera, const Raster
 #pragma omp parallel
   {
     std::vector<Splat> batch(kGatherBatch);
+    std::vector<std::uint64_t> sort_scratch;
     // Dynamic scheduling balances uneven tiles; it does not affect the result, because every tile
     // is composited by one thread with no shared accumulation.
 #pragma omp for schedule(dynamic, 1)
     for (std::ptrdiff_t t = 0; t < n_tiles; ++t) {
       const std::span<std::uint64_t> keys(bins.keys.data() + bins.begin[t], bins.begin[t + 1] - bins.begin[t]);
-      sort_tile_front_to_back(keys);
+      sort_tile_front_to_back(keys, sort_scratch);
       TileState tile = start_tile(int(t % grid.tiles_x), int(t / grid.tiles_x), image.width_px, image.height_px);
       for (std::size_t first = 0; first < keys.size() && tile.remaining > 0; first += kGatherBatch) {
         const std::size_t count = std::min(kGatherBatch, keys.size() - first);
-        for (std::size_t k = 0; k < count; ++k) batch[k] = splats[key_gaussian_index(keys[first + k])];
+        for (std::size_t k = 0; k < count; ++k) {
+          // The splats of a tile lie scattered over the array: ask for them a few entries ahead.
+          if (first + k + kPrefetchAhead < keys.size())
+            __builtin_prefetch(&splats[key_gaussian_index(keys[first + k + kPrefetchAhead])]);
+          batch[k] = splats[key_gaussian_index(keys[first + k])];
+        }
         composite_splats(tile, {batch.data(), count});
       }
       finish_tile(tile, settings.background, image);

@@ -7,14 +7,19 @@
 namespace gsph::render {
 namespace {
 
-// The tiles [begin, end) holding the pixels [floor(centre - reach), ceil(centre + reach)],
-// narrowed from [begin, end). A reach that is not finite (a degenerate conic) narrows nothing.
+int floor_div(int value, int divisor) { return value >= 0 ? value / divisor : -((divisor - 1 - value) / divisor); }
+
+// Narrows the tiles [begin, end) to those holding the pixels [centre - reach, centre + reach],
+// conservatively rounded outwards. A reach that is not finite (a degenerate conic) narrows nothing.
 void narrow_tile_span(double centre_px, double reach_px, int& begin, int& end) {
   if (!std::isfinite(reach_px)) return;
-  const double first_tile = std::floor(std::floor(centre_px - reach_px) / kTileSize);
-  const double last_tile = std::floor(std::ceil(centre_px + reach_px) / kTileSize);
-  if (first_tile > begin) begin = first_tile >= end ? end : int(first_tile);
-  if (last_tile + 1 < end) end = last_tile + 1 <= begin ? begin : int(last_tile + 1);
+  // Clamped so that the conversions cannot overflow; truncation towards zero is floor for >= 0 and
+  // one pixel to the right of it below 0, where the tile 0 lower bound wins anyway.
+  constexpr double kFar = 1 << 30;
+  const int first_px = int(std::clamp(centre_px - reach_px, -1.0, kFar));
+  const int last_px = int(std::clamp(centre_px + reach_px, -2.0 * kTileSize, kFar)) + 1;  // >= ceil
+  begin = std::clamp(floor_div(first_px, kTileSize), begin, end);
+  end = std::clamp(floor_div(last_px, kTileSize) + 1, begin, end);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
+#include <utility>
 
 namespace gsph::render {
 
@@ -55,6 +57,25 @@ TileBins bin_into_tiles(std::span<const SplatFootprint> footprints, const TileGr
   return bins;
 }
 
-void sort_tile_front_to_back(std::span<std::uint64_t> keys) { std::sort(keys.begin(), keys.end()); }
+void sort_tile_front_to_back(std::span<std::uint64_t> keys, std::vector<std::uint64_t>& scratch) {
+  if (keys.size() < 2) return;
+  constexpr int kPasses = 4, kBuckets = 256;
+  std::array<std::array<std::uint32_t, kBuckets>, kPasses> histograms{};
+  for (const std::uint64_t key : keys)
+    for (int pass = 0; pass < kPasses; ++pass) ++histograms[pass][(key >> (32 + 8 * pass)) & 0xff];
+  if (scratch.size() < keys.size()) scratch.resize(keys.size());
+  std::uint64_t* from = keys.data();
+  std::uint64_t* to = scratch.data();
+  for (int pass = 0; pass < kPasses; ++pass) {
+    std::array<std::uint32_t, kBuckets>& histogram = histograms[pass];
+    const int shift = 32 + 8 * pass;
+    if (histogram[(from[0] >> shift) & 0xff] == keys.size()) continue;  // all keys share this byte
+    std::uint32_t offset = 0;
+    for (std::uint32_t& count : histogram) offset += std::exchange(count, offset);
+    for (std::size_t k = 0; k < keys.size(); ++k) to[histogram[(from[k] >> shift) & 0xff]++] = from[k];
+    std::swap(from, to);
+  }
+  if (from != keys.data()) std::copy(from, from + keys.size(), keys.data());
+}
 
 }  // namespace gsph::render

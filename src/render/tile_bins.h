@@ -31,7 +31,9 @@ inline Index key_gaussian_index(std::uint64_t key) { return Index(key & 0xffffff
 // Every non-empty footprint ([n], indexed by Gaussian) into each tile of its rectangle.
 TileBins bin_into_tiles(std::span<const SplatFootprint> footprints, const TileGrid& grid);
 
-// Sorts one tile's keys ascending: front to back, then by index.
-void sort_tile_front_to_back(std::span<std::uint64_t> keys);
+// Sorts one tile's keys front to back: a stable LSD radix sort on the depth word, 8 bits per pass,
+// passes skipped where every key has the same byte. Given keys in increasing index order (as
+// bin_into_tiles emits them), the result is ascending keys. `scratch` is working memory.
+void sort_tile_front_to_back(std::span<std::uint64_t> keys, std::vector<std::uint64_t>& scratch);
 
 }  // namespace gsph::render

@@ -76,11 +76,12 @@ TEST(TileBins, EachSplatOncePerFootprintTileSortedFrontToBack) {
   for (const ProjectedGaussian& g : project_all(scene, camera))
     footprints.push_back(g.visible ? prepare_splat(g, Eigen::Vector3f(1, 1, 1)).footprint : SplatFootprint{});
   TileBins bins = bin_into_tiles(footprints, grid);
+  std::vector<std::uint64_t> scratch;
   for (int ty = 0; ty < grid.tiles_y; ++ty) {
     for (int tx = 0; tx < grid.tiles_x; ++tx) {
       const std::size_t tile = std::size_t(ty) * grid.tiles_x + tx;
       const std::span<std::uint64_t> keys(bins.keys.data() + bins.begin[tile], bins.begin[tile + 1] - bins.begin[tile]);
-      sort_tile_front_to_back(keys);
+      sort_tile_front_to_back(keys, scratch);
       std::vector<std::uint64_t> expected;  // brute force: every footprint covering this tile
       for (std::size_t i = 0; i < footprints.size(); ++i) {
         const SplatFootprint& f = footprints[i];
