@@ -27,7 +27,7 @@ void narrow_tile_span(double centre_px, double reach_px, int& begin, int& end) {
 PreparedSplat prepare_splat(const ProjectedGaussian& g, const Eigen::Vector3f& color) {
   PreparedSplat prepared;
   Splat& s = prepared.splat;
-  s = {g.x_px, g.y_px, g.conic_xx, g.conic_xy, g.conic_yy, g.opacity, 0, color, 0, 0, -1, -1};
+  s = {g.x_px, g.y_px, g.conic_xx, g.conic_xy, g.conic_yy, g.opacity, 0, color, 0, 0, -1, -1, 0};
   SplatFootprint& footprint = prepared.footprint;
   footprint = {g.depth_m, 0, 0, 0, 0};
   s.skip_below = std::log(kMinAlpha / g.opacity) - 1e-3f;
@@ -38,12 +38,18 @@ PreparedSplat prepare_splat(const ProjectedGaussian& g, const Eigen::Vector3f& c
   // there, so det has no cancellation even for needle-like splats.
   const double a = g.conic_xx, b = g.conic_xy, c = g.conic_yy;
   const double det = a * c - b * b;
-  const double reach_x = std::sqrt(q_limit * c / det) + 1.0;
-  const double reach_y = std::sqrt(q_limit * a / det) + 1.0;
+  const double rounding_bound = 1e-6 * 2 * (a + c) * (a + c) / det;  // gamma K of splat.h
+  const double q_bound = rounding_bound <= 0.25 ? q_limit * (1 + 2 * rounding_bound) : HUGE_VAL;
+  // Widening for the float evaluation of the bounds: dy, dx and the centre carry ~6e-8 of their
+  // magnitudes, the radicand ~4 roundings of span_constant (a half width error of at most
+  // sqrt(5e-7 span_constant)), and the stored constants 6e-8 relative each.
+  const double reach_x = std::sqrt(q_bound * c / det) * (1 + 1e-6) + 1e-3 + 1e-6 * std::abs(g.x_px);
+  const double reach_y = std::sqrt(q_bound * a / det) * (1 + 1e-6) + 1e-3 + 1e-6 * std::abs(g.y_px);
   s.reach_y_px = float(reach_y);
   s.span_slope = float(b / a);
   s.span_quadratic = float(-det / (a * a));
-  s.span_constant = float(q_limit / a);
+  s.span_constant = float(q_bound / a);
+  s.span_margin_px = float(1e-3 + 1e-3 * std::sqrt(q_bound / a) + 1e-6 * (std::abs(g.x_px) + std::abs(b / a) * reach_y));
 
   // Tiles outside this box hold no pixel with alpha >= 1/255, so leaving them out changes no pixel.
   int x_begin = g.tiles.x_begin, x_end = g.tiles.x_end, y_begin = g.tiles.y_begin, y_end = g.tiles.y_end;

@@ -29,8 +29,8 @@ TileState start_tile(int tile_x, int tile_y, int width_px, int height_px) {
 }
 
 // The loop runs splat-outer, pixel-inner, which gives each pixel the same sequence of operations
-// as a per-pixel loop over the same list; only pixels inside the splat's Q <= q_limit ellipse
-// (widened by 1 px) are visited, the others being skipped by the exponent test anyway.
+// as a per-pixel loop over the same list; only pixels inside the splat's Q <= q_bound ellipse
+// (splat.h) are visited, the others being skipped by the exponent test anyway.
 void composite_splats(TileState& tile, std::span<const Splat> splats) {
   const int tile_w = tile.x1 - tile.x0;
   for (const Splat& g : splats) {
@@ -41,7 +41,7 @@ void composite_splats(TileState& tile, std::span<const Splat> splats) {
       const float dy = g.y_px - float(y);
       const float radicand = g.span_quadratic * dy * dy + g.span_constant;  // row span (splat.h)
       if (radicand < 0.0f) continue;
-      const float half_width = std::sqrt(radicand) + 1.0f;
+      const float half_width = std::sqrt(radicand) + g.span_margin_px;
       const float centre_x = g.x_px + g.span_slope * dy;
       const int xa = std::max(tile.x0, first_pixel(centre_x - half_width));
       const int xb = std::min(tile.x1 - 1, last_pixel(centre_x + half_width));

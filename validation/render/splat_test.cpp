@@ -1,5 +1,5 @@
 // Pins render/splat.h and render/tile_bins.h: a splat's footprint and row spans hold every pixel
-// the 3DGS per-pixel rule gives a non-zero alpha (so narrowing the tile rectangle changes no pixel),
+// that can contribute to the image (so the pruning changes no pixel),
 // and binning puts each splat once into each tile of its footprint, sorted front to back.
 #include "render/splat.h"
 
@@ -29,17 +29,29 @@ std::vector<ProjectedGaussian> project_all(const ParticleSet& scene, const Camer
   return projected;
 }
 
-TEST(Splat, FootprintHoldsEveryPixelWithNonZeroAlpha) {
-  // Exact set inclusion, no tolerance: a pixel outside the footprint must have splat_alpha == 0.
+// Whether composite_splats' exponent test accepts pixel (x, y): the same float operations.
+bool passes_exponent_test(const Splat& s, int x, int y) {
+  const float dx = s.x_px - float(x), dy = s.y_px - float(y);
+  const float power = -0.5f * (s.conic_xx * dx * dx + s.conic_yy * dy * dy) - s.conic_xy * dx * dy;
+  return power <= 0.0f && power >= s.skip_below;
+}
+
+TEST(Splat, FootprintAndSpansHoldEveryPixelThatCanContribute) {
+  // Exact set inclusion, no tolerance: every pixel with splat_alpha > 0, and every pixel the
+  // compositor's exponent test accepts, lies in the footprint's tiles, the row range and its row's
+  // column span. The bounds are derived with rounding margins (splat.h); this pins them.
   const Camera camera = small_camera();
   int narrowed = 0, checked_pixels = 0;
-  for (std::uint32_t seed : {5u, 6u}) {
-    // Anisotropic (axis ratios up to 150), opacities in (0, 1], some across the image border.
-    const ParticleSet scene = test::random_scene(seed, 400, 0, 1.2, 0.9, 0.25, 3.0, 0.002, 0.3);
+  // Anisotropic (axis ratios up to 150, then 300 as needles), opacities in (0, 1], some across the
+  // image border.
+  for (const ParticleSet& scene : {test::random_scene(5, 400, 0, 1.2, 0.9, 0.25, 3.0, 0.002, 0.3),
+                                   test::random_scene(6, 400, 0, 1.2, 0.9, 0.25, 3.0, 0.002, 0.3),
+                                   test::random_scene(9, 400, 0, 1.0, 0.8, 0.3, 3.0, 0.001, 0.3)}) {
     for (const ProjectedGaussian& g : project_all(scene, camera)) {
       if (!g.visible) continue;
       const PreparedSplat prepared = prepare_splat(g, Eigen::Vector3f(1, 1, 1));
       const SplatFootprint& f = prepared.footprint;
+      const Splat& s = prepared.splat;
       if (!f.empty()) {
         EXPECT_TRUE(g.tiles.contains(f.x_begin, f.y_begin) && g.tiles.contains(f.x_end - 1, f.y_end - 1));
         narrowed += (f.x_end - f.x_begin) * (f.y_end - f.y_begin) <
@@ -49,22 +61,23 @@ TEST(Splat, FootprintHoldsEveryPixelWithNonZeroAlpha) {
         for (int tx = g.tiles.x_begin; tx < g.tiles.x_end; ++tx)
           for (int y = ty * kTileSize; y < std::min((ty + 1) * kTileSize, camera.height_px); ++y)
             for (int x = tx * kTileSize; x < std::min((tx + 1) * kTileSize, camera.width_px); ++x) {
-              if (splat_alpha(g, float(x), float(y)) == 0.0f) continue;
+              const bool lit = splat_alpha(g, float(x), float(y)) > 0.0f;
+              if (!lit && !passes_exponent_test(s, x, y)) continue;
+              EXPECT_TRUE(passes_exponent_test(s, x, y));  // the test never drops a lit pixel
               ++checked_pixels;
               const bool in_footprint = tx >= f.x_begin && tx < f.x_end && ty >= f.y_begin && ty < f.y_end;
               ASSERT_TRUE(in_footprint) << "pixel " << x << "," << y << " of a splat at " << g.x_px << "," << g.y_px;
-              // Row and column bounds of composite_splats (splat.h): the lit pixel lies inside both.
-              const Splat& s = prepared.splat;
               const float dy = s.y_px - float(y);
               const float radicand = s.span_quadratic * dy * dy + s.span_constant;
               ASSERT_LE(std::abs(dy), s.reach_y_px);
               ASSERT_GE(radicand, 0.0f);
-              ASSERT_LE(std::abs(float(x) - (s.x_px + s.span_slope * dy)), std::sqrt(radicand) + 1.0f);
+              ASSERT_LE(std::abs(float(x) - (s.x_px + s.span_slope * dy)), std::sqrt(radicand) + s.span_margin_px)
+                  << "pixel " << x << "," << y << " of a splat at " << g.x_px << "," << g.y_px;
             }
     }
   }
   std::cout << narrowed << " footprints narrower than the 3DGS rectangle; " << checked_pixels
-            << " lit pixels checked\n";
+            << " pixels checked\n";
   EXPECT_GT(narrowed, 50);  // the scene exercises the narrowing
 }
 
