@@ -26,11 +26,12 @@ struct ColorContext {
   const ColorCorrectionSettings& correction;
 };
 
+// Checks the SH layout only when `evaluates_sh`: precomputed colours need no coefficients.
 ColorContext color_context(const ParticleSet& particles, const Camera& camera,
-                           const ColorCorrectionSettings& correction) {
+                           const ColorCorrectionSettings& correction, bool evaluates_sh) {
   const std::size_t n = particles.size();
   const std::size_t stride = 3 * std::size_t(particles.sh_coefficients_per_channel());
-  GSPH_CHECK(particles.sh_coefficients.size() == n * stride,
+  GSPH_CHECK(!evaluates_sh || particles.sh_coefficients.size() == n * stride,
              "sh_coefficients must hold [n][(sh_degree+1)^2][3] floats");
   // Degree 0 has no direction to turn; the SVD per Gaussian is paid only when there are lobes.
   const bool rotate_with_flow = particles.sh_degree > 0 && particles.deformation.size() == n && n > 0;
@@ -50,7 +51,7 @@ Eigen::Vector3f view_dependent_color(const ColorContext& context, std::size_t i)
 }
 
 // Splats are gathered into tile order in batches of this many, so that a tile whose pixels are all
-// done stops gathering; the batch (12 kB) stays in L1/L2 while it is composited.
+// done stops gathering; the batch (15 kB) stays in L1/L2 while it is composited.
 constexpr std::size_t kGatherBatch = 256;
 constexpr std::size_t kPrefetchAhead = 16;
 
@@ -58,10 +59,11 @@ constexpr std::size_t kPrefetchAhead = 16;
 
 std::vector<Eigen::Vector3f> view_dependent_colors(const ParticleSet& particles, const Camera& camera,
                                                    const ColorCorrectionSettings& correction) {
-  const ColorContext context = color_context(particles, camera, correction);
+  const ColorContext context = color_context(particles, camera, correction, true);
   std::vector<Eigen::Vector3f> colors(particles.size());
 #pragma omp parallel for schedule(static)
-  for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(particles.size()); ++i) colors[i] = view_dependent_color(context, i);
+  for (std::ptrdiff_t i = 0; i < std::ptrdiff_t(particles.size()); ++i)
+    colors[i] = view_dependent_color(context, i);
   return colors;
 }
 
@@ -73,7 +75,8 @@ Image rasterize(const ParticleSet& particles, const Camera& camera, const Raster
              "precomputed_colors must be empty or hold one colour per particle");
   const TileGrid grid = tile_grid(camera);
   GSPH_CHECK(grid.tiles_x <= 0xffff && grid.tiles_y <= 0xffff, "image too large for 16-bit tile indices");
-  const ColorContext context = color_context(particles, camera, settings.color_correction);
+  const ColorContext context =
+      color_context(particles, camera, settings.color_correction, precomputed_colors.empty());
 
   // Not zeroed on purpose: splats[i] is written (and read) only where footprints[i] is not empty,
   // and zeroing ~70 MB per frame at 1M Gaussians would cost more than the projection.
@@ -110,9 +113,11 @@ Image rasterize(const ParticleSet& particles, const Camera& camera, const Raster
     // is composited by one thread with no shared accumulation.
 #pragma omp for schedule(dynamic, 1)
     for (std::ptrdiff_t t = 0; t < n_tiles; ++t) {
-      const std::span<std::uint64_t> keys(bins.keys.data() + bins.begin[t], bins.begin[t + 1] - bins.begin[t]);
+      const std::span<std::uint64_t> keys(bins.keys.data() + bins.begin[t],
+                                          bins.begin[t + 1] - bins.begin[t]);
       sort_tile_front_to_back(keys, sort_scratch);
-      TileState tile = start_tile(int(t % grid.tiles_x), int(t / grid.tiles_x), image.width_px, image.height_px);
+      TileState tile =
+          start_tile(int(t % grid.tiles_x), int(t / grid.tiles_x), image.width_px, image.height_px);
       for (std::size_t first = 0; first < keys.size() && tile.remaining > 0; first += kGatherBatch) {
         const std::size_t count = std::min(kGatherBatch, keys.size() - first);
         for (std::size_t k = 0; k < count; ++k) {

@@ -1,7 +1,8 @@
 // An array for the rasteriser's per-frame scratch data (tens of MB at 1M Gaussians): elements are
 // default-initialised (not zeroed), and on Linux the block is 2 MiB aligned and advised for
-// transparent huge pages. First-touch faults of 4 KiB pages cost more than the work done in them:
-// 1M SH3 at 800x800 took 25 % less time per frame with huge pages (bench/rasterize_bench.cpp).
+// transparent huge pages. First-touch faults of 4 KiB pages can cost more than the work done in
+// them: the 1M-Gaussian SH3 800x800 frame of bench/rasterize_bench.cpp took 25 % less CPU time
+// (one thread) with huge pages on the 2-core development VM.
 #pragma once
 #include <algorithm>
 #include <cstddef>
@@ -25,7 +26,8 @@ class ScratchArray {  // owns its block: no copies
   ScratchArray() = default;
   explicit ScratchArray(std::size_t size) : size_(size) {
     constexpr std::size_t kHugePage = std::size_t(2) << 20;  // x86-64 transparent huge page
-    const std::size_t bytes = std::max<std::size_t>((size * sizeof(T) + kHugePage - 1) / kHugePage, 1) * kHugePage;
+    const std::size_t bytes =
+        std::max<std::size_t>((size * sizeof(T) + kHugePage - 1) / kHugePage, 1) * kHugePage;
     static_assert(alignof(T) <= kHugePage);
     void* block = std::aligned_alloc(kHugePage, bytes);
     if (block == nullptr) throw std::bad_alloc();

@@ -7,7 +7,9 @@
 namespace gsph::render {
 namespace {
 
-int floor_div(int value, int divisor) { return value >= 0 ? value / divisor : -((divisor - 1 - value) / divisor); }
+int floor_div(int value, int divisor) {
+  return value >= 0 ? value / divisor : -((divisor - 1 - value) / divisor);
+}
 
 // Narrows the tiles [begin, end) to those holding the pixels [centre - reach, centre + reach],
 // conservatively rounded outwards. A reach that is not finite (a degenerate conic) narrows nothing.
@@ -49,9 +51,11 @@ PreparedSplat prepare_splat(const ProjectedGaussian& g, const Eigen::Vector3f& c
   s.span_slope = float(b / a);
   s.span_quadratic = float(-det / (a * a));
   s.span_constant = float(q_bound / a);
-  s.span_margin_px = float(1e-3 + 1e-3 * std::sqrt(q_bound / a) + 1e-6 * (std::abs(g.x_px) + std::abs(b / a) * reach_y));
+  s.span_margin_px =
+      float(1e-3 + 1e-3 * std::sqrt(q_bound / a) + 1e-6 * (std::abs(g.x_px) + std::abs(b / a) * reach_y));
 
-  // Tiles outside this box hold no pixel with alpha >= 1/255, so leaving them out changes no pixel.
+  // Tiles outside this box hold no pixel that passes the exponent test, so leaving them out
+  // changes no pixel.
   int x_begin = g.tiles.x_begin, x_end = g.tiles.x_end, y_begin = g.tiles.y_begin, y_end = g.tiles.y_end;
   narrow_tile_span(g.x_px, reach_x, x_begin, x_end);
   narrow_tile_span(g.y_px, reach_y, y_begin, y_end);

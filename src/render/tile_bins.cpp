@@ -51,7 +51,8 @@ TileBins bin_into_tiles(std::span<const SplatFootprint> footprints, const TileGr
       if (f.empty()) continue;
       const std::uint64_t key = depth_index_key(f.depth_m, Index(i));
       for (int ty = f.y_begin; ty < f.y_end; ++ty)
-        for (int tx = f.x_begin; tx < f.x_end; ++tx) bins.keys[own[std::size_t(ty) * grid.tiles_x + tx]++] = key;
+        for (int tx = f.x_begin; tx < f.x_end; ++tx)
+          bins.keys[own[std::size_t(ty) * grid.tiles_x + tx]++] = key;
     }
   }
   return bins;

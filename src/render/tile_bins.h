@@ -15,7 +15,7 @@
 namespace gsph::render {
 
 struct TileBins {
-  std::vector<std::size_t> begin;  // [n_tiles + 1] offsets into keys; tile = ty * tiles_x + tx
+  std::vector<std::size_t> begin;    // [n_tiles + 1] offsets into keys; tile = ty * tiles_x + tx
   ScratchArray<std::uint64_t> keys;  // depth_index_key per entry, unsorted within a tile
 };
 

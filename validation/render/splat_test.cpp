@@ -25,7 +25,8 @@ Camera small_camera() {
 std::vector<ProjectedGaussian> project_all(const ParticleSet& scene, const Camera& camera) {
   std::vector<ProjectedGaussian> projected;
   for (std::size_t i = 0; i < scene.size(); ++i)
-    projected.push_back(project_gaussian(camera, scene.position_m[i], scene.covariance_m2[i], scene.opacity[i]));
+    projected.push_back(
+        project_gaussian(camera, scene.position_m[i], scene.covariance_m2[i], scene.opacity[i]));
   return projected;
 }
 
@@ -66,12 +67,14 @@ TEST(Splat, FootprintAndSpansHoldEveryPixelThatCanContribute) {
               EXPECT_TRUE(passes_exponent_test(s, x, y));  // the test never drops a lit pixel
               ++checked_pixels;
               const bool in_footprint = tx >= f.x_begin && tx < f.x_end && ty >= f.y_begin && ty < f.y_end;
-              ASSERT_TRUE(in_footprint) << "pixel " << x << "," << y << " of a splat at " << g.x_px << "," << g.y_px;
+              ASSERT_TRUE(in_footprint)
+                  << "pixel " << x << "," << y << " of a splat at " << g.x_px << "," << g.y_px;
               const float dy = s.y_px - float(y);
               const float radicand = s.span_quadratic * dy * dy + s.span_constant;
               ASSERT_LE(std::abs(dy), s.reach_y_px);
               ASSERT_GE(radicand, 0.0f);
-              ASSERT_LE(std::abs(float(x) - (s.x_px + s.span_slope * dy)), std::sqrt(radicand) + s.span_margin_px)
+              ASSERT_LE(std::abs(float(x) - (s.x_px + s.span_slope * dy)),
+                        std::sqrt(radicand) + s.span_margin_px)
                   << "pixel " << x << "," << y << " of a splat at " << g.x_px << "," << g.y_px;
             }
     }
@@ -93,7 +96,8 @@ TEST(TileBins, EachSplatOncePerFootprintTileSortedFrontToBack) {
   for (int ty = 0; ty < grid.tiles_y; ++ty) {
     for (int tx = 0; tx < grid.tiles_x; ++tx) {
       const std::size_t tile = std::size_t(ty) * grid.tiles_x + tx;
-      const std::span<std::uint64_t> keys(bins.keys.data() + bins.begin[tile], bins.begin[tile + 1] - bins.begin[tile]);
+      const std::span<std::uint64_t> keys(bins.keys.data() + bins.begin[tile],
+                                          bins.begin[tile + 1] - bins.begin[tile]);
       sort_tile_front_to_back(keys, scratch);
       std::vector<std::uint64_t> expected;  // brute force: every footprint covering this tile
       for (std::size_t i = 0; i < footprints.size(); ++i) {
@@ -104,7 +108,8 @@ TEST(TileBins, EachSplatOncePerFootprintTileSortedFrontToBack) {
       std::sort(expected.begin(), expected.end());
       EXPECT_TRUE(std::equal(keys.begin(), keys.end(), expected.begin(), expected.end())) << "tile " << tile;
       for (std::size_t k = 1; k < keys.size(); ++k)
-        EXPECT_LE(footprints[key_gaussian_index(keys[k - 1])].depth_m, footprints[key_gaussian_index(keys[k])].depth_m);
+        EXPECT_LE(footprints[key_gaussian_index(keys[k - 1])].depth_m,
+                  footprints[key_gaussian_index(keys[k])].depth_m);
     }
   }
   EXPECT_GT(bins.keys.size(), footprints.size());  // multi-tile splats are present
