@@ -7,11 +7,16 @@
 namespace gsph::render {
 namespace {
 
-// First and last pixel index of a span [low, high], conservatively (truncation is floor for
-// low >= 0, and below 0 the clip to the tile decides; high rounds up by at least ceil), for any
-// float: an infinite or NaN bound gives the whole range.
-int first_pixel(float low) { return int(std::min(float(1 << 30), std::max(-1.0f, low))); }
-int last_pixel(float high) { return int(std::max(-1.0f, std::min(float(1 << 30), high))) + 1; }
+// First and last pixel index inside a span [low, high] (ceil(low) and floor(high) for bounds >= 0;
+// below 0 the clip to the tile decides), for any float: an infinite or NaN bound gives the whole
+// range. The spans already carry their rounding margins (splat.h), so the pixels just outside
+// them need no visit.
+int first_pixel(float low) {
+  const float clamped = std::min(float(1 << 30), std::max(-1.0f, low));
+  const int truncated = int(clamped);
+  return truncated + (float(truncated) < clamped);
+}
+int last_pixel(float high) { return int(std::max(-1.0f, std::min(float(1 << 30), high))); }
 
 }  // namespace
 
