@@ -16,6 +16,7 @@
 #include "render/camera.h"
 #include "render/projection.h"
 #include "render/rasterizer.h"
+#include "render/splat.h"
 
 namespace {
 
@@ -55,11 +56,13 @@ render::Camera bench_camera() {
 }
 
 void report(benchmark::State& state, const ParticleSet& scene, const render::Camera& camera) {
-  std::size_t entries = 0;
+  std::size_t entries = 0;  // (tile, Gaussian) pairs the rasteriser bins: narrowed footprints
   for (std::size_t i = 0; i < scene.size(); ++i) {
     const render::ProjectedGaussian g =
         render::project_gaussian(camera, scene.position_m[i], scene.covariance_m2[i], scene.opacity[i]);
-    if (g.visible) entries += std::size_t(g.tiles.x_end - g.tiles.x_begin) * (g.tiles.y_end - g.tiles.y_begin);
+    if (!g.visible) continue;
+    const render::SplatFootprint f = render::prepare_splat(g, Eigen::Vector3f::Ones()).footprint;
+    if (!f.empty()) entries += std::size_t(f.x_end - f.x_begin) * (f.y_end - f.y_begin);
   }
   state.counters["gaussians_per_s"] =
       benchmark::Counter(double(scene.size()) * state.iterations(), benchmark::Counter::kIsRate);
