@@ -14,9 +14,9 @@ TileBins bin_into_tiles(std::span<const SplatFootprint> footprints, const TileGr
   const std::size_t n_tiles = std::size_t(grid.tiles_x) * grid.tiles_y;
   TileBins bins;
   bins.begin.assign(n_tiles + 1, 0);
-  // Each thread counts, then writes, the entries of its own block of Gaussians into slots that the
-  // prefix sum over (tile, thread) reserves; no atomics, and the sorted tiles are the same for any
-  // thread count because the keys are unique.
+  // Each thread counts, then writes, the entries of its own contiguous block of Gaussians into
+  // slots that the prefix sum over (tile, thread) reserves, blocks in thread order: no atomics, and
+  // every tile lists its entries in increasing index order whatever the thread count.
   std::vector<std::size_t> cursor;  // [n_threads][n_tiles]: count, then next slot
 #pragma omp parallel
   {

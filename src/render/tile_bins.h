@@ -21,14 +21,14 @@ struct TileBins {
 
 // View depth (> 0.2, so its IEEE bit pattern orders like the value) in the high word, Gaussian
 // index in the low word: ties in depth keep index order, as the reference's stable radix sort over
-// keys emitted in index order. Keys are unique, so a tile's sorted order does not depend on the
-// order its entries were emitted in (nor on the thread count).
+// keys emitted in index order.
 inline std::uint64_t depth_index_key(float depth_m, Index i) {
   return (std::uint64_t(std::bit_cast<std::uint32_t>(depth_m)) << 32) | i;
 }
 inline Index key_gaussian_index(std::uint64_t key) { return Index(key & 0xffffffffu); }
 
-// Every non-empty footprint ([n], indexed by Gaussian) into each tile of its rectangle.
+// Every non-empty footprint ([n], indexed by Gaussian) into each tile of its rectangle. Each tile's
+// entries come out in increasing Gaussian index for any thread count.
 TileBins bin_into_tiles(std::span<const SplatFootprint> footprints, const TileGrid& grid);
 
 // Sorts one tile's keys front to back: a stable LSD radix sort on the depth word, 8 bits per pass,
