@@ -55,7 +55,8 @@ void Simulation::set_up_boundary() {
   sph::sample_container_walls(boundary_, b.box_min_m, b.box_max_m, r, b.akinci2012);
   for (const StaticBoxSettings& box : b.static_boxes)
     sph::sample_solid_box(boundary_, box.min_m, box.max_m, r, b.akinci2012);
-  sph::finalize_boundary(boundary_, kernel_, settings_.fluid.rest_density_kg_m3);
+  sph::finalize_boundary(boundary_, kernel_, settings_.fluid.rest_density_kg_m3,
+                         b.akinci2012.volume, r);
 }
 
 const StepStats& Simulation::step() {

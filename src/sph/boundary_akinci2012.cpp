@@ -79,10 +79,30 @@ void sample_solid_box(BoundaryParticles& boundary, const Vec3& box_min_m, const 
       }
 }
 
+// sum_k W(|x_k|) over the points x_k = 2r (i, j, k) of the infinite lattice (Akinci 2012 Eq. 4's
+// sum for a particle inside a fully sampled region).
+double full_lattice_kernel_sum(const Kernel& kernel, double particle_radius_m) {
+  const double spacing = 2 * particle_radius_m;
+  const int reach = int(std::ceil(kernel.support_radius_m() / spacing));
+  double sum = 0;
+  for (int k = -reach; k <= reach; ++k)
+    for (int j = -reach; j <= reach; ++j)
+      for (int i = -reach; i <= reach; ++i) sum += kernel.value(spacing * Vec3(i, j, k).norm());
+  return sum;
+}
+
 void finalize_boundary(BoundaryParticles& boundary, const Kernel& kernel,
-                       double rest_density_kg_m3) {
+                       double rest_density_kg_m3, BoundaryVolume volume,
+                       double particle_radius_m) {
   const double h = kernel.support_radius_m();
   boundary.grid.build(boundary.position_m, h);
+  if (volume == BoundaryVolume::full_lattice) {
+    GSPH_CHECK(particle_radius_m > 0, "the full-lattice volume needs the lattice spacing 2r");
+    const double psi = 1.0 / full_lattice_kernel_sum(kernel, particle_radius_m);
+    boundary.volume_m3.assign(boundary.size(), psi);
+    boundary.mass_kg.assign(boundary.size(), rest_density_kg_m3 * psi);
+    return;
+  }
   const NeighborList list =
       find_neighbors(boundary.grid, boundary.position_m, boundary.position_m, h, false);
   const std::size_t n = boundary.size();

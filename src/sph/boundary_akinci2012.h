@@ -12,7 +12,17 @@
 
 namespace gsph::sph {
 
+// How Psi_b = 1 / sum_k W_bk (Akinci 2012 Eq. 4) sums. boundary_neighbors: over the boundary
+// particles near b, as in the paper (a wall then stands for the half-space behind it, and a fluid
+// lattice one spacing from a two-layer wall starts at 1.026 rho0 on a face, more at edges and
+// corners, 0.99 in a corner with a gap of 0.05 spacing). full_lattice: over every point of the
+// 2r lattice around b, i.e. the walls are the outer layers of the lattice the fluid continues:
+// Psi_b = (2r)^3 / (lattice sum of W (2r)^3), and a lattice-aligned fluid starts at the interior
+// lattice density everywhere, faces, edges and corners alike.
+enum class BoundaryVolume { boundary_neighbors, full_lattice };
+
 struct AkinciBoundarySettings {
+  BoundaryVolume volume = BoundaryVolume::boundary_neighbors;
   // Lattice layers per wall. Two layers at spacing 2r cover the support h = 4r behind the
   // innermost layer's neighbours (a fluid particle one spacing from the wall sees only the first).
   int layers = 2;
@@ -33,6 +43,10 @@ struct AkinciBoundarySettings {
 
 template <class V>
 void visit_fields(V& v, AkinciBoundarySettings& s) {
+  v.choice("volume", s.volume,
+           {{"boundary_neighbors", BoundaryVolume::boundary_neighbors},
+            {"full_lattice", BoundaryVolume::full_lattice}},
+           "Psi_b = 1 / sum W over boundary neighbours (Akinci 2012) | over the full 2r lattice");
   v.integer("layers", s.layers, Range::closed(1, 8), "lattice layers of spacing 2r per wall");
   v.number("wall_gap_spacings", s.wall_gap_spacings, Range::closed(0, 1), "spacings 2r");
   v.boolean("clamp_to_box", s.clamp_to_box, "also clamp particles into the container");
@@ -60,8 +74,11 @@ void sample_container_walls(BoundaryParticles& boundary, const Vec3& box_min_m,
 void sample_solid_box(BoundaryParticles& boundary, const Vec3& box_min_m, const Vec3& box_max_m,
                       double particle_radius_m, const AkinciBoundarySettings& settings);
 
-// Builds the grid and sets volume_m3 = 1 / sum_k W_bk (self included) and mass_kg = rho0 * Psi_b.
+// Builds the grid and sets volume_m3 = 1 / sum_k W_bk (self included; over the boundary
+// neighbours or the full lattice of spacing 2r, see BoundaryVolume) and mass_kg = rho0 * Psi_b.
 void finalize_boundary(BoundaryParticles& boundary, const Kernel& kernel,
-                       double rest_density_kg_m3);
+                       double rest_density_kg_m3,
+                       BoundaryVolume volume = BoundaryVolume::boundary_neighbors,
+                       double particle_radius_m = 0);
 
 }  // namespace gsph::sph

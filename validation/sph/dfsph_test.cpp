@@ -3,6 +3,7 @@
 // Akinci boundary volumes are 1 / sum_k W_bk.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "sph/boundary_akinci2012.h"
@@ -102,6 +103,46 @@ TEST(AkinciBoundary, VolumeIsInverseKernelSum) {
   EXPECT_NEAR(b.mass_kg[centre], 1000 * b.volume_m3[centre], 1e-18);
   // A corner sees fewer neighbours: larger volume (Akinci 2012: compensates missing samples).
   EXPECT_GT(b.volume_m3[0], b.volume_m3[centre]);
+}
+
+// A fluid lattice filling a container, densities at the start: with full-lattice volumes the
+// walls continue the lattice, so every particle (face, edge, corner) sees the interior lattice
+// sum; with boundary-neighbour volumes (Akinci 2012 as published) the wall particles stand for a
+// half-space and the first fluid layer starts over-dense.
+std::vector<double> container_start_densities(BoundaryVolume volume) {
+  const double r = 0.005;
+  const Kernel kernel(KernelType::cubic_spline, 4 * r);
+  const Vec3 lo = Vec3::Zero(), hi = Vec3(0.06, 0.06, 0.06);
+  BoundaryParticles walls;
+  AkinciBoundarySettings settings;
+  settings.wall_gap_spacings = 0;
+  sample_container_walls(walls, lo, hi, r, settings);
+  finalize_boundary(walls, kernel, 1000, volume, r);
+  ParticleSet fluid;
+  fluid.resize(216);
+  for (int k = 0; k < 216; ++k) {
+    fluid.position_m[k] = Vec3(r + 2 * r * (k % 6), r + 2 * r * (k / 6 % 6), r + 2 * r * (k / 36));
+    fluid.mass_kg[k] = 1000 * std::pow(2 * r, 3);
+  }
+  Neighborhood neighbors;
+  PairKernels pairs;
+  std::vector<double> factor;
+  update_neighbors(neighbors, fluid.position_m, &walls.grid, walls.position_m, kernel.support_radius_m());
+  compute_pair_kernels(pairs, kernel, fluid.position_m, walls.position_m, neighbors);
+  compute_density_and_factor(fluid, {neighbors, pairs, walls.mass_kg}, kernel, factor);
+  return fluid.density_kg_m3;
+}
+
+TEST(AkinciBoundary, FullLatticeVolumesStartAContainerFullOfLatticeAtTheLatticeDensity) {
+  const std::vector<double> rho = container_start_densities(BoundaryVolume::full_lattice);
+  // Every particle's support is a complete lattice: fluid points of mass rho0 (2r)^3 give
+  // rho0 (1 - 2.7534e-5) x their share of the lattice sum, wall points of mass rho0 / lattice sum
+  // give rho0 x theirs, so rho / rho0 lies in [1 - 2.7534e-5, 1] (kernel_moments lattice value).
+  for (std::size_t i = 0; i < rho.size(); ++i)
+    EXPECT_NEAR(rho[i] / 1000, 1.0, 3e-5) << "particle " << i;
+  const std::vector<double> published = container_start_densities(BoundaryVolume::boundary_neighbors);
+  // The published volumes over-count: 1.026 rho0 on a face (derivation in boundary_akinci2012.h).
+  EXPECT_GT(published[0] / 1000, 1.02);  // a corner particle
 }
 
 }  // namespace
