@@ -161,6 +161,7 @@ void add_metrics(CaseResult& result, const std::vector<AblationVariantResult>& r
                  bool judge_rest_density) {
   const AblationVariantResult* none = nullptr;
   const AblationVariantResult* solid = nullptr;
+  const AblationVariantResult* relaxed = nullptr;
   for (const AblationVariantResult& r : rows) {
     const std::string p = r.scene + "." + r.variant + ".";
     result.report(p + "particles", double(r.particles), "measured");
@@ -182,6 +183,7 @@ void add_metrics(CaseResult& result, const std::vector<AblationVariantResult>& r
     }
     if (r.variant == std::string("no_filling")) none = &r;
     if (r.variant == std::string("solid")) solid = &r;
+    if (r.variant == std::string("solid_relaxed")) relaxed = &r;
   }
   if (solid == nullptr || none == nullptr) return;
   const std::string p = solid->scene + ".solid.";
@@ -192,6 +194,11 @@ void add_metrics(CaseResult& result, const std::vector<AblationVariantResult>& r
   if (!solid->jitter_m_s.empty())
     result.at_most(p + "jitter_over_no_filling", solid->jitter_mean_m_s / none->jitter_mean_m_s,
                    1.0, "issue 5: solid has a lower early-frame jitter than no filling");
+  if (relaxed != nullptr && !relaxed->jitter_m_s.empty())
+    result.at_most(solid->scene + ".solid_relaxed.jitter_over_solid",
+                   relaxed->jitter_mean_m_s / solid->jitter_mean_m_s, 1.0,
+                   "issue 5: the relaxation removes initial density noise, so the early frames "
+                   "jitter less than from the unrelaxed fill");
 }
 
 }  // namespace
@@ -202,15 +209,22 @@ CaseResult run_filling_ablation(const CaseOptions& options) {
   AblationOptions ablation;
   std::vector<AblationVariantResult> rows;
 
-  AblationScene sphere;
-  sphere.name = "sphere";
-  sphere.particle_radius_m = 0.05;
-  // Trained-like surface: Gaussians at spacing r (4 per 2r cell); 12 lattice spacings across.
-  sphere.surface = sphere_shell(0.6, 0.05).surface;
-  const std::vector<AblationVariantResult> sphere_rows =
-      run_ablation_scene(sphere, ablation, options.report_dir);
-  add_metrics(result, sphere_rows, true);
-  rows.insert(rows.end(), sphere_rows.begin(), sphere_rows.end());
+  // Trained-like surfaces: Gaussians at spacing r (4 per 2r cell), about 12 lattice spacings
+  // across each shape's thickest part.
+  std::vector<AblationScene> shapes(3);
+  shapes[0].name = "sphere";
+  shapes[0].surface = sphere_shell(0.6, 0.05).surface;
+  shapes[1].name = "torus";
+  shapes[1].surface = torus_shell(0.8, 0.3, 0.05).surface;
+  shapes[2].name = "box";
+  shapes[2].surface = box_shell(Vec3(0.4, 0.4, 0.4), 0.05).surface;
+  for (AblationScene& shape : shapes) {
+    shape.particle_radius_m = 0.05;
+    const std::vector<AblationVariantResult> shape_rows =
+        run_ablation_scene(shape, ablation, options.report_dir);
+    add_metrics(result, shape_rows, true);
+    rows.insert(rows.end(), shape_rows.begin(), shape_rows.end());
+  }
 
   AblationScene donut;
   donut.name = "donut";
