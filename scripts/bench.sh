@@ -46,7 +46,7 @@ build_dir="${GSPH_BUILD_DIR:-build}"
 if [ "$build" = 1 ]; then
   if [ -n "${GSPH_BUILD_DIR:-}" ]; then
     cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release >/dev/null
-    cmake --build "$build_dir" -j "$(nproc)" --target gsph
+    cmake --build "$build_dir" -j "$(nproc)" --target gsph rasterize_bench
   else
     bash scripts/build.sh
   fi
@@ -113,11 +113,30 @@ print("%s run %d: %d steps, %.1f ms/step, %.3f M particle-steps/s (load before: 
   done
 done
 
+# The renderer: 1M Gaussians of SH degree 3 at 800 x 800 and the donut scene, 3 repetitions.
+render_json="$(dirname "$records")/render.json"
+if [ -z "$report_only" ]; then
+  render_bench="$build_dir/bench/rasterize_bench"
+  if [ -x "$render_bench" ]; then
+    load=$(uptime | sed 's/.*load average: //')
+    "$render_bench" --benchmark_filter='BM_Rasterize(SphereShell/gaussians:1000000/sh_degree:3|Donut)/' \
+      --benchmark_repetitions=3 --benchmark_format=json > "$render_json.tmp" 2> "$render_json.log" ||
+      { echo "bench.sh: rasterize_bench failed (see $render_json.log)" >&2; exit 1; }
+    /usr/bin/python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); d["load_before"] = sys.argv[2]; json.dump(d, open(sys.argv[1], "w"))' \
+      "$render_json.tmp" "$load"
+    mv "$render_json.tmp" "$render_json"
+    echo "renderer: see $render_json"
+  else
+    echo "bench.sh: $render_bench not built: no renderer figures" >&2
+    rm -f "$render_json"
+  fi
+fi
+
 /usr/bin/python3 - "$records" "${end_time:-per case, see the simulated s column}" "$(nproc)" "${overrides[*]:-}" \
-  "${OMP_NUM_THREADS:-default (one per core)}, OMP_WAIT_POLICY=$OMP_WAIT_POLICY" > "$report" <<'EOF'
-import json, statistics, sys
+  "${OMP_NUM_THREADS:-default (one per core)}, OMP_WAIT_POLICY=$OMP_WAIT_POLICY" "$render_json" > "$report" <<'EOF'
+import json, os, statistics, sys
 records = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
-end_time, cores, overrides, threads = sys.argv[2], sys.argv[3], sys.argv[4], sys.argv[5]
+end_time, cores, overrides, threads, render_json = sys.argv[2:7]
 by_case = {}
 for r in records:
     by_case.setdefault(r["case"], []).append(r)
@@ -211,6 +230,34 @@ for name, runs in sorted(by_case.items(), key=lambda kv: kv[1][0]["particles"]):
     rel = f"{ns / (1e9 / max(rate(r) for r in base)):.2f}" if base else "-"
     out.append(f"| {name} | {runs[0]['particles']:,} | {ns:.0f} | {rel} |")
 out.append("")
+if os.path.exists(render_json):
+    render = json.load(open(render_json))
+    scale = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+    by_bench = {}
+    for b in render["benchmarks"]:
+        if b.get("run_type") == "iteration":
+            by_bench.setdefault(b["run_name"], []).append(b)
+    out.append("## Renderer (bench/rasterize_bench)")
+    out.append("")
+    out.append("One frame: projection, SH colour, tile binning and sorting, front-to-back compositing; "
+               f"{render['context'].get('num_cpus', '?')} CPUs, 2 OpenMP threads (fixed in the bench), "
+               f"load average before: {render.get('load_before', '?')}. CPU time is the process's (both "
+               "threads); figures are min / median of 3 repetitions.")
+    out.append("")
+    out.append("| scene | wall ms per frame | CPU ms per frame | tile entries per Gaussian |")
+    out.append("|---|---|---|---|")
+    for name, runs in by_bench.items():
+        ms = lambda b, key: b[key] * scale[b["time_unit"]]
+        label = name.replace("BM_Rasterize", "").replace("/process_time/real_time", "")
+        tiles = runs[0].get("tile_entries_per_gaussian", "")
+        out.append(f"| {label} | {min_med([ms(b, 'real_time') for b in runs], '{:.0f}')} | "
+                   f"{min_med([ms(b, 'cpu_time') for b in runs], '{:.0f}')} | "
+                   f"{tiles if tiles == '' else f'{tiles:.2f}'} |")
+    out.append("")
+    out.append("SphereShell: Gaussians on a sphere shell filling an 800 x 800 view (the issue's renderer "
+               "target: 1M Gaussians of SH degree 3 in under 1 s on 2 cores). Donut: the bundled trained "
+               "scene.")
+    out.append("")
 print("\n".join(out))
 EOF
 cat "$report"
