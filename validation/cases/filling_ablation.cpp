@@ -201,6 +201,17 @@ void add_metrics(CaseResult& result, const std::vector<AblationVariantResult>& r
                    "jitter less than from the unrelaxed fill");
 }
 
+// The shipped donut scene at r = 0.01 in the normalised (longest side 1) scene: 2x the paper's r,
+// for CI time (its four variants then simulate in about 1.5 minutes on one core).
+AblationScene donut_scene() {
+  AblationScene donut;
+  donut.name = "donut";
+  donut.particle_radius_m = 0.01;
+  donut.surface = gaussian::prepare_scene(io::to_particle_set(io::read_ply(donut_scene_path()).cloud),
+                                          gaussian::PrepareSettings{});
+  return donut;
+}
+
 }  // namespace
 
 CaseResult run_filling_ablation(const CaseOptions& options) {
@@ -226,17 +237,8 @@ CaseResult run_filling_ablation(const CaseOptions& options) {
     rows.insert(rows.end(), shape_rows.begin(), shape_rows.end());
   }
 
-  AblationScene donut;
-  donut.name = "donut";
-  donut.particle_radius_m = 0.01;  // 2x the paper's r in the normalised scene, for CI time
-  // The unfilled donut is its 43k trained Gaussians with hundreds of neighbours each: too slow to
-  // simulate in CI, so the donut is compared by its initial density only.
-  AblationOptions density_only = ablation;
-  density_only.simulate = false;
-  donut.surface = gaussian::prepare_scene(io::to_particle_set(io::read_ply(donut_scene_path()).cloud),
-                                          gaussian::PrepareSettings{});
   const std::vector<AblationVariantResult> donut_rows =
-      run_ablation_scene(donut, density_only, options.report_dir);
+      run_ablation_scene(donut_scene(), ablation, options.report_dir);
   // The trained donut has Gaussians all through its tube; the solid fill replaces the buried
   // ones by seeds, so its bulk starts at rest density too.
   add_metrics(result, donut_rows, true);

@@ -2,8 +2,8 @@
 // (no filling: the trained surface Gaussians as they are; paper: the paper's rule with its code's
 // random 40 % surface subsampling; solid; solid + relaxation), compared by the initial SPH density
 // and by the early-frame jitter of a free fall (gravity on, no boundary, dt = 1e-3 s). Runs on the
-// sphere test shape (density and jitter) and on the shipped donut scene (density); writes CSVs and
-// a slice picture per variant.
+// sphere, torus and box test shapes and on the shipped donut scene; writes CSVs and a slice
+// picture per variant.
 #pragma once
 #include <string>
 #include <vector>
