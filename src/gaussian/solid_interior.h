@@ -1,10 +1,10 @@
 // The seeds of the solid filling: the smoothed-opacity field on the coarse grid marks the surface
 // band and a flood fill finds the exterior; a second flood fill on the seed lattice carries the
 // exterior through the band up to the Gaussians. Lattice points that are not exterior and lie at
-// least a margin inside the outer surface become seeds: deep ones by their distance from the
-// exterior, shallow ones by their depth behind the tangent planes of the nearest outer Gaussians
-// (normal: the shortest axis if flat and facing the exterior) or behind the nearest one's distance
-// from the exterior.
+// least a margin inside the outer surface become seeds: a margin behind the tangent planes of the
+// nearest outer Gaussians (normal: the shortest axis if flat and facing the exterior), or a margin
+// farther from the exterior than the nearest one; never nearer the exterior than half the sealing
+// distance plus the margin.
 #pragma once
 #include <cstdint>
 #include <span>
