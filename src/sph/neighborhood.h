@@ -47,8 +47,8 @@ class UniformGrid {
   std::span<const Vec3> sorted_positions() const { return sorted_positions_; }
 
   // Calls fn(begin, end) for runs [begin, end) of grid-order slots that together hold every point
-  // in the 27 cells around x (a superset of the points within one cell size of x), each slot at
-  // most once, in a fixed order.
+  // within one cell size of x (of the 27 cells around x; a dense grid leaves out the parts of them
+  // that lie wholly farther), each slot at most once, in a fixed order.
   template <class Fn>
   void for_each_candidate_run(const Vec3& x, Fn&& fn) const;
 
@@ -116,16 +116,33 @@ void UniformGrid::for_each_candidate_run(const Vec3& x, Fn&& fn) const {
   const std::int64_t cy = cell_coordinate(x.y());
   const std::int64_t cz = cell_coordinate(x.z());
   if (dense_) {
-    // Three cells adjacent along x are adjacent in the cell order: one run per (dy, dz) row.
-    const std::int64_t x_lo = std::max<std::int64_t>(cx - 1 - cell_min_[0], 0);
-    const std::int64_t x_hi = std::min<std::int64_t>(cx + 1 - cell_min_[0], cell_count_[0] - 1);
-    if (x_lo > x_hi) return;
+    // Three cells adjacent along x are adjacent in the cell order: one run per (dy, dz) row. A row
+    // wholly one cell size or more away is left out, and a row's run is trimmed to the cells
+    // within the remaining half-width (distances less 1e-12 of a cell, so that rounding in a
+    // point's cell assignment never drops it).
+    const double slack = 1e-12 * cell_size_;
+    auto gap = [&](double coordinate, std::int64_t cell) {
+      const double lo = static_cast<double>(cell) * cell_size_, hi = lo + cell_size_;
+      const double d = coordinate < lo ? lo - coordinate : (coordinate >= hi ? coordinate - hi : 0.0);
+      return std::max(d - slack, 0.0);
+    };
+    const double reach2 = cell_size_ * cell_size_;
     for (std::int64_t z = cz - 1; z <= cz + 1; ++z) {
       const std::int64_t kz = z - cell_min_[2];
       if (kz < 0 || kz >= cell_count_[2]) continue;
+      const double gz = gap(x.z(), z);
       for (std::int64_t y = cy - 1; y <= cy + 1; ++y) {
         const std::int64_t ky = y - cell_min_[1];
         if (ky < 0 || ky >= cell_count_[1]) continue;
+        const double gy = gap(x.y(), y);
+        const double rest2 = reach2 - gy * gy - gz * gz;
+        if (rest2 <= 0) continue;
+        const double half = std::sqrt(rest2) + slack;
+        const std::int64_t x_lo = std::max<std::int64_t>(
+            std::max(cell_coordinate(x.x() - half), cx - 1) - cell_min_[0], 0);
+        const std::int64_t x_hi = std::min<std::int64_t>(
+            std::min(cell_coordinate(x.x() + half), cx + 1) - cell_min_[0], cell_count_[0] - 1);
+        if (x_lo > x_hi) continue;
         const std::size_t row = static_cast<std::size_t>((kz * cell_count_[1] + ky) * cell_count_[0]);
         const Index begin = bucket_start_[row + static_cast<std::size_t>(x_lo)];
         const Index end = bucket_start_[row + static_cast<std::size_t>(x_hi) + 1];
