@@ -16,24 +16,25 @@ namespace {
 
 constexpr std::size_t kVisibleFromFront = 16;  // nearest Gaussians of a front point: outer
 
-// Outward unit normal of every surface Gaussian. Its direction: the Gaussian's shortest axis when
-// it is flat (trained surface Gaussians mostly are; the axis is then the surface normal), else
-// the mean direction to its nearest exterior-front nodes (exterior nodes next to the band). Its
-// sign: towards those nodes, which lie on the outer side of the band.
-std::vector<Vec3> outward_normals(const PointKdTree& surface, std::span<const Mat3> covariance_m2,
+// Outward unit normal of each Gaussian at `points`. Its direction: the Gaussian's shortest axis
+// when it is flat (trained surface Gaussians mostly are; the axis is then the surface normal) and
+// within 45 degrees of the direction to the exterior (a trained Gaussian's axes can lie in the
+// surface), else the mean direction to its nearest exterior-front nodes. Its sign: towards those
+// nodes.
+std::vector<Vec3> outward_normals(std::span<const Vec3> points, std::span<const Mat3> covariance_m2,
                                   const PointKdTree& front) {
   constexpr std::size_t kFrontNodes = 8;
   constexpr double kFlatVarianceRatio = 0.25;  // shortest / middle std-dev <= 0.5: "flat"
   const double kLeastAxisAgreement = std::cos(std::numbers::pi / 4);
-  std::vector<Vec3> outward(surface.size(), Vec3::Zero());
+  std::vector<Vec3> outward(points.size(), Vec3::Zero());
   if (front.size() == 0) return outward;
-  const long n = static_cast<long>(surface.size());
+  const long n = static_cast<long>(points.size());
 #pragma omp parallel
   {
     std::vector<Neighbor> near;
 #pragma omp for schedule(static)
     for (long s = 0; s < n; ++s) {
-      const Vec3& p = surface.point(Index(s));
+      const Vec3& p = points[std::size_t(s)];
       front.nearest(p, kFrontNodes, near);
       Vec3 towards_front = Vec3::Zero();
       for (const Neighbor& nb : near) {
@@ -162,7 +163,6 @@ SolidInteriorSeeds solid_interior_seeds(const PointKdTree& surface, std::span<co
     if (touches_inside) front_nodes.push_back(lattice.point(n));
   }
   const PointKdTree front(front_nodes);
-  const std::vector<Vec3> all_outward = outward_normals(surface, covariance_m2, front);
 
   // Buried Gaussians would bound the seeds from inside with meaningless normals: only the outer
   // ones take part in the depth test. Outer: among the nearest Gaussians of an exterior front
@@ -178,12 +178,14 @@ SolidInteriorSeeds solid_interior_seeds(const PointKdTree& surface, std::span<co
     }
   }
   for (std::uint8_t o : out.on_outer_surface) out.buried_gaussians += o ? 0 : 1;
-  std::vector<Vec3> outer_points, outward;
+  std::vector<Vec3> outer_points;
+  std::vector<Mat3> outer_covariance_m2;
   for (std::size_t g = 0; g < surface.size(); ++g) {
     if (!out.on_outer_surface[g]) continue;
     outer_points.push_back(surface.point(Index(g)));
-    outward.push_back(all_outward[g]);
+    outer_covariance_m2.push_back(covariance_m2[g]);
   }
+  const std::vector<Vec3> outward = outward_normals(outer_points, outer_covariance_m2, front);
   const PointKdTree outer(outer_points);
   std::vector<double> outer_distance_from_front_m(outer_points.size(), 0.0);
   for (std::size_t g = 0; g < outer_points.size() && front.size() > 0; ++g)
