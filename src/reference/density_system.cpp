@@ -13,7 +13,7 @@ Vec3 own_block(const ParticleSet& particles, const sph::StepPairs& pairs, std::s
   const sph::NeighborList& boundary = pairs.neighbors.boundary;
   Vec3 sum = Vec3::Zero();
   for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k)
-    sum += particles.mass_kg[fluid.indices[k]] * pairs.kernels.fluid_grad_w[k];
+    sum += particles.mass_kg[fluid.indices[k]] * pairs.kernels.fluid_grad_w[k].cast<double>();
   if (!boundary.offsets.empty())
     for (Index k = boundary.offsets[i]; k < boundary.offsets[i + 1]; ++k)
       sum += pairs.boundary_mass_kg[boundary.indices[k]] * pairs.kernels.boundary_grad_w[k];
@@ -32,7 +32,7 @@ SparseMatrix assemble_pressure_acceleration(const ParticleSet& particles,
     for (int d = 0; d < 3; ++d) entries.emplace_back(3 * i + d, i, -own[d]);
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
       const Index j = fluid.indices[k];
-      const Vec3 g = particles.mass_kg[j] * pairs.kernels.fluid_grad_w[k];
+      const Vec3 g = particles.mass_kg[j] * pairs.kernels.fluid_grad_w[k].cast<double>();
       for (int d = 0; d < 3; ++d) entries.emplace_back(3 * i + d, j, -g[d]);
     }
   }
@@ -51,7 +51,7 @@ SparseMatrix assemble_density_rate(const ParticleSet& particles, const sph::Step
     for (int d = 0; d < 3; ++d) entries.emplace_back(i, 3 * i + d, own[d]);
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
       const Index j = fluid.indices[k];
-      const Vec3 g = particles.mass_kg[j] * pairs.kernels.fluid_grad_w[k];
+      const Vec3 g = particles.mass_kg[j] * pairs.kernels.fluid_grad_w[k].cast<double>();
       for (int d = 0; d < 3; ++d) entries.emplace_back(i, 3 * j + d, -g[d]);
     }
   }

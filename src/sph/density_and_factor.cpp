@@ -19,7 +19,7 @@ void compute_density_and_factor(ParticleSet& particles, const StepPairs& pairs,
       const Index j = fluid.indices[k];
       const double m_j = particles.mass_kg[j];
       density += m_j * kernel.value((x_i - particles.position_m[j]).norm());
-      const Vec3 g = m_j * pairs.kernels.fluid_grad_w[k];
+      const Vec3 g = m_j * pairs.kernels.fluid_grad_w[k].cast<double>();
       sum_grad += g;
       sum_squares += g.squaredNorm();
     }

@@ -23,7 +23,7 @@ void compute_non_pressure_accelerations(const ParticleSet& particles, const Step
         const double rho_ij = 0.5 * (particles.density_kg_m3[i] + particles.density_kg_m3[j]);
         viscous += (particles.mass_kg[j] / rho_ij * v_ij.dot(x_ij) /
                     (x_ij.squaredNorm() + regularisation)) *
-                   pairs.kernels.fluid_grad_w[k];
+                   pairs.kernels.fluid_grad_w[k].cast<double>();
       }
     }
     accel[i] = gravity_m_s2 + laplacian_factor * viscous;

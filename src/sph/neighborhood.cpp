@@ -7,6 +7,7 @@
 #include <limits>
 #include <numeric>
 
+#include "core/discarding_resize.h"
 #include "core/errors.h"
 
 namespace gsph::sph {
@@ -97,8 +98,9 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
   const std::size_t n = queries.size();
   const std::span<const Index> grid_index = grid.sorted_indices();
   const std::span<const Vec3> grid_position = grid.sorted_positions();
+  // The previous list of the same queries tells each thread how much its buffer will hold.
+  const bool has_previous = list.offsets.size() == n + 1;
   list.offsets.resize(n + 1);
-  list.offsets[0] = 0;
   // One pass: each thread fills the lists of its static block of queries into its own buffer
   // (counts into offsets), then the blocks are copied into place in block order. Each list is
   // sorted by index, so the result is independent of the thread count and the grid layout.
@@ -110,6 +112,11 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
     scratch.thread_indices.resize(std::max(scratch.thread_indices.size(), threads));
     const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
     std::vector<Index>& out = scratch.thread_indices[t];
+    const std::size_t previous_count = has_previous ? list.offsets[end] - list.offsets[begin] : 0;
+#pragma omp barrier
+#pragma omp single
+    list.offsets[0] = 0;
+    resize_discarding(out, previous_count);
     out.clear();
     for (std::size_t i = begin; i < end; ++i) {
       const Vec3 xi = queries[i];
@@ -138,9 +145,11 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
       }
       // About 35 pairs per particle at h = 4r: the limit is ~1e8 particles.
       GSPH_CHECK(total < std::numeric_limits<Index>::max(), "pair count fits the 32-bit offsets");
-      list.indices.resize(total);
+      resize_discarding(list.indices, total);
     }
     std::copy(out.begin(), out.end(), list.indices.begin() + list.offsets[begin]);
+    // A buffer that push_back grew holds up to twice its size for the rest of the run.
+    trim_capacity(out);
   }
 }
 
@@ -179,13 +188,13 @@ void update_neighbors(Neighborhood& neighborhood, std::span<const Vec3> fluid_po
                       const UniformGrid* boundary_grid, std::span<const Vec3> boundary_positions,
                       double support_radius_m) {
   neighborhood.fluid_grid.build(fluid_positions, support_radius_m);
-  find_neighbors(neighborhood.fluid, neighborhood.scratch, neighborhood.fluid_grid, fluid_positions,
-                 support_radius_m, true);
+  find_neighbors(neighborhood.fluid, neighborhood.fluid_scratch, neighborhood.fluid_grid,
+                 fluid_positions, support_radius_m, true);
   if (boundary_grid != nullptr && !boundary_positions.empty()) {
     GSPH_CHECK(boundary_grid->point_count() == boundary_positions.size(),
                "the boundary grid was built from boundary_positions");
-    find_neighbors(neighborhood.boundary, neighborhood.scratch, *boundary_grid, fluid_positions,
-                   support_radius_m, false);
+    find_neighbors(neighborhood.boundary, neighborhood.boundary_scratch, *boundary_grid,
+                   fluid_positions, support_radius_m, false);
   } else {
     neighborhood.boundary.offsets.assign(fluid_positions.size() + 1, 0);
     neighborhood.boundary.indices.clear();

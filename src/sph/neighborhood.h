@@ -77,7 +77,8 @@ class UniformGrid {
   std::vector<std::uint32_t> point_bucket_; // build scratch, kept to avoid reallocation
 };
 
-// Per-thread buffers of the list construction, kept between calls to avoid reallocation.
+// Per-thread buffers of the list construction, kept between calls to avoid reallocation. Each is
+// sized from the previous list built with it, so one scratch should serve one list.
 struct NeighborSearchScratch {
   std::vector<std::vector<Index>> thread_indices;
 };
@@ -101,7 +102,9 @@ struct Neighborhood {
   UniformGrid fluid_grid;
   NeighborList fluid;     // fluid neighbours of each fluid particle, self excluded
   NeighborList boundary;  // boundary neighbours of each fluid particle (empty lists if none)
-  NeighborSearchScratch scratch;
+  // One scratch per list: each is sized by its own list's previous length (find_neighbors).
+  NeighborSearchScratch fluid_scratch;
+  NeighborSearchScratch boundary_scratch;
 };
 
 // Rebuilds fluid grid and both lists. `boundary_grid` is built once for static boundary particles.

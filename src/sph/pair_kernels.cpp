@@ -1,15 +1,18 @@
 #include "sph/pair_kernels.h"
 
+#include "core/discarding_resize.h"
+
 namespace gsph::sph {
 
 namespace {
 // grad W (and W if `w` is given) of every pair from one distance per pair (Kernel::value and
 // Kernel::gradient would each take the norm): grad_i W = dW/dr(q) / r * r_ij, zero at r = 0 and
 // beyond the support, exactly as Kernel::gradient computes it.
+template <class Gradient>
 void fill_pairs(const NeighborList& list, const Kernel& kernel, std::span<const Vec3> queries,
-                std::span<const Vec3> points, std::vector<double>* w, std::vector<Vec3>& grad_w) {
-  if (w != nullptr) w->resize(list.indices.size());
-  grad_w.resize(list.indices.size());
+                std::span<const Vec3> points, std::vector<double>* w, std::vector<Gradient>& grad_w) {
+  if (w != nullptr) resize_discarding(*w, list.indices.size());
+  resize_discarding(grad_w, list.indices.size());
   const std::size_t n = list.query_count();
   const double h = kernel.support_radius_m();
 #pragma omp parallel for schedule(static)
@@ -20,7 +23,9 @@ void fill_pairs(const NeighborList& list, const Kernel& kernel, std::span<const 
       const double r = r_ij.norm();
       const double q = r / h;
       if (w != nullptr) (*w)[k] = kernel.value(r);
-      grad_w[k] = (q >= 1.0 || r <= 1e-12 * h) ? Vec3::Zero() : Vec3((kernel.derivative(q) / r) * r_ij);
+      const Vec3 g =
+          (q >= 1.0 || r <= 1e-12 * h) ? Vec3::Zero() : Vec3((kernel.derivative(q) / r) * r_ij);
+      grad_w[k] = g.cast<typename Gradient::Scalar>();
     }
   }
 }

@@ -13,8 +13,15 @@ namespace gsph::sph {
 
 // Fluid pairs keep only the gradient (read by every solver iteration); their W is needed once per
 // step (densities) and is evaluated there from the positions, which saves 8 bytes per pair.
+// The fluid gradient is stored in single precision: 12 instead of 24 bytes per pair, the largest
+// table of a step. It is computed in double and rounded once (relative error <= 6e-8, far below
+// the solvers' 1e-4 tolerances); every sum that reads it stays in double. Rounding keeps
+// grad W_ji = -grad W_ij bitwise, so the pairwise forces still conserve momentum to round-off.
+using PairGradient = Eigen::Vector3f;
+
 struct PairKernels {
-  std::vector<Vec3> fluid_grad_w;     // [fluid pairs] grad_i W(x_i - x_j), aligned with neighbors.fluid
+  // [fluid pairs] grad_i W(x_i - x_j), aligned with neighbors.fluid
+  std::vector<PairGradient> fluid_grad_w;
   std::vector<double> boundary_w;     // [boundary pairs] W(|x_i - x_b|), aligned with neighbors.boundary
   std::vector<Vec3> boundary_grad_w;  // [boundary pairs] grad_i W(x_i - x_b)
 };

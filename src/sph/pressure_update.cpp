@@ -8,7 +8,7 @@ void apply_stiffness_to_velocities(ParticleSet& particles, const StepPairs& pair
   const NeighborList& fluid = pairs.neighbors.fluid;
   const NeighborList& boundary = pairs.neighbors.boundary;
   const double* mass = particles.mass_kg.data();
-  const Vec3* fluid_grad_w = pairs.kernels.fluid_grad_w.data();
+  const PairGradient* fluid_grad_w = pairs.kernels.fluid_grad_w.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const double q_i = stiffness[i];
@@ -18,7 +18,7 @@ void apply_stiffness_to_velocities(ParticleSet& particles, const StepPairs& pair
       const double q_ij = q_i + stiffness[j];
       // A zero term adds +-0, which leaves a sum that starts at +0 bitwise unchanged; skipping it
       // saves reading its gradient (the compression-only solves leave most stiffnesses at zero).
-      if (q_ij != 0) sum += (mass[j] * q_ij) * fluid_grad_w[k];
+      if (q_ij != 0) sum += (mass[j] * q_ij) * fluid_grad_w[k].cast<double>();
     }
     if (q_i != 0)
       for (Index k = boundary.offsets[i]; k < boundary.offsets[i + 1]; ++k)

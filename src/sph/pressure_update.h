@@ -31,7 +31,7 @@ void for_each_density_rate(const ParticleSet& particles, const StepPairs& pairs,
   const NeighborList& boundary = pairs.neighbors.boundary;
   const Vec3* velocity = particles.velocity_m_s.data();
   const double* mass = particles.mass_kg.data();
-  const Vec3* fluid_grad_w = pairs.kernels.fluid_grad_w.data();
+  const PairGradient* fluid_grad_w = pairs.kernels.fluid_grad_w.data();
   const Vec3* boundary_grad_w = pairs.kernels.boundary_grad_w.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -39,7 +39,7 @@ void for_each_density_rate(const ParticleSet& particles, const StepPairs& pairs,
     double sum = 0;
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
       const Index j = fluid.indices[k];
-      sum += mass[j] * (v_i - velocity[j]).dot(fluid_grad_w[k]);
+      sum += mass[j] * (v_i - velocity[j]).dot(fluid_grad_w[k].cast<double>());
     }
     for (Index k = boundary.offsets[i]; k < boundary.offsets[i + 1]; ++k)
       sum += pairs.boundary_mass_kg[boundary.indices[k]] * v_i.dot(boundary_grad_w[k]);

@@ -51,6 +51,25 @@ TEST(Neighborhood, RandomSetEqualsBruteForce) {
   expect_equal_to_brute_force(random_points(3000, 0.5, 1), 0.08);
 }
 
+// A list rebuilt in place sizes its buffers from the previous one (find_neighbors): the lists stay
+// exact when the new set has several times the pairs (buffers grow) and far fewer (they shrink).
+TEST(Neighborhood, RebuildingWithMoreOrFewerPairsEqualsBruteForce) {
+  NeighborList list;
+  NeighborSearchScratch scratch;
+  for (const double extent : {0.5, 0.2, 0.5}) {  // 0.2: about 16x the pairs of 0.5
+    const std::vector<Vec3> points = random_points(3000, extent, 7);
+    const double radius = 0.08;
+    UniformGrid grid;
+    grid.build(points, radius);
+    find_neighbors(list, scratch, grid, points, radius, true);
+    const auto expected = brute_force(points, points, radius, true);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      std::vector<Index> found(list.of(i).begin(), list.of(i).end());
+      ASSERT_EQ(found, expected[i]) << "extent " << extent << ", particle " << i;
+    }
+  }
+}
+
 TEST(Neighborhood, ClusteredSetWithOutliersEqualsBruteForce) {
   std::mt19937 rng(2);
   std::normal_distribution<double> cluster(0.0, 0.02);
