@@ -16,6 +16,14 @@ namespace {
 
 constexpr double column_width_m = 0.05715;  // a = 2.25 in (Martin & Moyce 1952)
 
+// Particle layers across the quasi-2D slab. The two side walls reach two layers each (h = 4r), and
+// a slab they dominate collapses differently (measured, n = 20 / 30 particles across the column):
+//   layers                   4              8              12             16
+//   RMS error of H           0.059 / 0.053  0.037 / 0.035  0.026 / 0.024  0.029 / 0.021
+//   best time shift of T    -0.16 / -0.14   0.07 / 0.08    0.16 / 0.17    0.20 / 0.21
+// H stops changing from 12 layers on (within 0.003); the front keeps slowing a little.
+constexpr int slab_layers = 12;
+
 struct Table {
   std::vector<double> x, y;
 };
@@ -63,7 +71,7 @@ double interpolate(const std::vector<double>& t, const std::vector<double>& y, d
 DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_prefix) {
   const double a = column_width_m;
   const double r = a / (2.0 * particles_across);
-  const double slab = 4 * 2 * r;  // four particle layers
+  const double slab = slab_layers * 2 * r;
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
                 "fluid_blocks=[{\"min_m\":[0,0,0],\"max_m\":[%.17g,%.17g,%.17g]}]", a, slab, 2 * a);

@@ -1,9 +1,11 @@
 // The fluid validation cases of issue 3 that pass (free fall, momentum, solver convergence at step
-// 120; hydrostatic and dam break are in fluid_known_failures_test.cpp): each runs its case and judges every metric against
-// the limit table in validation/cases/<case>.cpp, where each limit states its source.
+// 120, the Martin & Moyce dam break; hydrostatic is in fluid_known_failures_test.cpp): each runs
+// its case and judges every metric against the limit table in validation/cases/<case>.cpp, where
+// each limit states its source.
 #include <gtest/gtest.h>
 
 #include "validation/cases/convergence.h"
+#include "validation/cases/dam_break.h"
 #include "validation/cases/expect_case.h"
 #include "validation/cases/free_fall.h"
 #include "validation/cases/momentum.h"
@@ -14,6 +16,7 @@ namespace {
 TEST(FluidCases, FreeFall) { expect_all_metrics_pass(run_free_fall({build_report_dir()})); }
 TEST(FluidCases, Momentum) { expect_all_metrics_pass(run_momentum({build_report_dir()})); }
 TEST(FluidCases, ConvergenceAtStep120) { expect_all_metrics_pass(run_convergence({build_report_dir()})); }
+TEST(FluidCases, DamBreakMartinMoyce) { expect_all_metrics_pass(run_dam_break({build_report_dir()})); }
 
 }  // namespace
 }  // namespace gsph::validation
