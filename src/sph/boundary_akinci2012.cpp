@@ -96,6 +96,7 @@ void finalize_boundary(BoundaryParticles& boundary, const Kernel& kernel,
                        double particle_radius_m) {
   const double h = kernel.support_radius_m();
   boundary.grid.build(boundary.position_m, h);
+  boundary.grid.mark_occupied_blocks();  // static: most fluid particles are far from every wall
   if (volume == BoundaryVolume::full_lattice) {
     GSPH_CHECK(particle_radius_m > 0, "the full-lattice volume needs the lattice spacing 2r");
     const double psi = 1.0 / full_lattice_kernel_sum(kernel, particle_radius_m);

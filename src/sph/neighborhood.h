@@ -46,6 +46,11 @@ class UniformGrid {
   std::span<const Index> sorted_indices() const { return sorted_points_; }
   std::span<const Vec3> sorted_positions() const { return sorted_positions_; }
 
+  // For a grid queried many times after one build (static boundary particles): records for every
+  // dense cell whether its 27-cell block holds any point, so that a query there with none returns
+  // at once instead of walking nine empty rows. No effect on a hashed grid; build() clears it.
+  void mark_occupied_blocks();
+
   // Calls fn(begin, end) for runs [begin, end) of grid-order slots that together hold every point
   // within one cell size of x (of the 27 cells around x; a dense grid leaves out the parts of them
   // that lie wholly farther), each slot at most once, in a fixed order.
@@ -79,6 +84,7 @@ class UniformGrid {
   std::vector<Index> sorted_points_;        // point indices ordered by bucket, then by index
   std::vector<Vec3> sorted_positions_;      // positions in the order of sorted_points_
   std::vector<std::uint32_t> point_bucket_; // build scratch, kept to avoid reallocation
+  std::vector<std::uint8_t> block_occupied_; // [bucket_count] or empty, see mark_occupied_blocks
 };
 
 // Per-thread buffers of the list construction, kept between calls to avoid reallocation. Each is
@@ -123,6 +129,13 @@ void UniformGrid::for_each_candidate_run(const Vec3& x, Fn&& fn) const {
   const std::int64_t cy = cell_coordinate(x.y());
   const std::int64_t cz = cell_coordinate(x.z());
   if (dense_) {
+    if (!block_occupied_.empty()) {
+      const std::int64_t kx = cx - cell_min_[0], ky = cy - cell_min_[1], kz = cz - cell_min_[2];
+      const bool inside = kx >= 0 && kx < cell_count_[0] && ky >= 0 && ky < cell_count_[1] &&
+                          kz >= 0 && kz < cell_count_[2];
+      const auto cell = static_cast<std::size_t>((kz * cell_count_[1] + ky) * cell_count_[0] + kx);
+      if (inside && !block_occupied_[cell]) return;
+    }
     // Three cells adjacent along x are adjacent in the cell order: one run per (dy, dz) row. A row
     // wholly one cell size or more away is left out, and a row's run is trimmed to the cells
     // within the remaining half-width (distances less 1e-12 of a cell, so that rounding in a

@@ -114,6 +114,38 @@ TEST(Neighborhood, DenseAndHashedGridsGiveTheSameLists) {
               std::vector<Index>(b.of(i).begin(), b.of(i).end())) << "particle " << i;
 }
 
+// A boundary-like grid (points on the faces of a box) with its occupied blocks marked: queries
+// inside the box far from the faces, near them, and outside the grid's cells give the brute-force
+// lists, and the marks change no list.
+TEST(Neighborhood, MarkedOccupiedBlocksGiveTheSameLists) {
+  std::vector<Vec3> faces;
+  for (int u = 0; u <= 40; ++u)
+    for (int v = 0; v <= 40; ++v) {
+      const double a = -1 + u / 20.0, b = -1 + v / 20.0;
+      for (const double side : {-1.0, 1.0}) {
+        faces.emplace_back(side, a, b);
+        faces.emplace_back(a, side, b);
+        faces.emplace_back(a, b, side);
+      }
+    }
+  const double radius = 0.12;
+  auto queries = random_points(3000, 1.3, 5);  // some outside the box and the grid
+  UniformGrid plain, marked;
+  plain.build(faces, radius);
+  marked.build(faces, radius);
+  marked.mark_occupied_blocks();
+  const NeighborList a = find_neighbors(plain, faces, queries, radius, false);
+  const NeighborList b = find_neighbors(marked, faces, queries, radius, false);
+  const auto expected = brute_force(faces, queries, radius, false);
+  std::size_t empty = 0;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    ASSERT_EQ(std::vector<Index>(b.of(i).begin(), b.of(i).end()), expected[i]) << "query " << i;
+    ASSERT_EQ(std::vector<Index>(a.of(i).begin(), a.of(i).end()), expected[i]) << "query " << i;
+    empty += expected[i].empty();
+  }
+  EXPECT_GT(empty, queries.size() / 4);  // the skip was exercised
+}
+
 TEST(Neighborhood, BoundaryQueryEqualsBruteForce) {
   const auto fluid = random_points(1000, 0.3, 3);
   const auto boundary = random_points(800, 0.35, 4);
