@@ -32,8 +32,8 @@ void sort_nearly_sorted(Index* begin, Index* end) {
 
 void UniformGrid::build(std::span<const Vec3> points, double cell_size_m) {
   GSPH_CHECK(cell_size_m > 0, "cell size is the support radius, validated positive");
-  block_occupied_.clear();
   GSPH_CHECK(points.size() < std::numeric_limits<Index>::max(), "indices are 32-bit (core/types.h)");
+  block_occupied_.clear();
   cell_size_ = cell_size_m;
   const std::size_t n = points.size();
   std::int64_t lo[3] = {0, 0, 0}, hi[3] = {-1, -1, -1};
@@ -63,8 +63,7 @@ void UniformGrid::build(std::span<const Vec3> points, double cell_size_m) {
     const std::int64_t cx = cell_coordinate(x.x()), cy = cell_coordinate(x.y()),
                        cz = cell_coordinate(x.z());
     point_bucket_[i] = static_cast<std::uint32_t>(
-        dense_ ? static_cast<std::size_t>(((cz - cell_min_[2]) * cell_count_[1] + (cy - cell_min_[1])) *
-                                              cell_count_[0] + (cx - cell_min_[0]))
+        dense_ ? dense_cell(cx - cell_min_[0], cy - cell_min_[1], cz - cell_min_[2])
                : bucket_of(cx, cy, cz));
   }
   bucket_start_.assign(bucket_count_ + 1, 0);
@@ -85,19 +84,18 @@ void UniformGrid::mark_occupied_blocks() {
   block_occupied_.clear();
   if (!dense_) return;
   block_occupied_.assign(bucket_count_, 0);
+  // A non-empty cell's points are in the block of each of its (up to) 27 neighbour cells.
+  auto first = [](std::int64_t c) { return std::max<std::int64_t>(c - 1, 0); };
+  auto last = [&](std::int64_t c, int d) { return std::min(c + 1, cell_count_[d] - 1); };
   for (std::int64_t z = 0; z < cell_count_[2]; ++z)
     for (std::int64_t y = 0; y < cell_count_[1]; ++y)
       for (std::int64_t x = 0; x < cell_count_[0]; ++x) {
-        const auto cell = static_cast<std::size_t>((z * cell_count_[1] + y) * cell_count_[0] + x);
+        const std::size_t cell = dense_cell(x, y, z);
         if (bucket_start_[cell] == bucket_start_[cell + 1]) continue;
-        // This cell's points are in the block of each of its (up to) 27 neighbour cells.
-        auto first = [](std::int64_t c) { return std::max<std::int64_t>(c - 1, 0); };
-        auto last = [&](std::int64_t c, int d) { return std::min(c + 1, cell_count_[d] - 1); };
         for (std::int64_t bz = first(z); bz <= last(z, 2); ++bz)
           for (std::int64_t by = first(y); by <= last(y, 1); ++by)
             for (std::int64_t bx = first(x); bx <= last(x, 0); ++bx)
-              block_occupied_[static_cast<std::size_t>((bz * cell_count_[1] + by) * cell_count_[0] +
-                                                       bx)] = 1;
+              block_occupied_[dense_cell(bx, by, bz)] = 1;
       }
 }
 

@@ -74,6 +74,10 @@ class UniformGrid {
     return truncated - (c < static_cast<double>(truncated) ? 1 : 0);
   }
   std::size_t bucket_of(std::int64_t cx, std::int64_t cy, std::int64_t cz) const;
+  // Dense: the bucket of the cell at offsets (kx, ky, kz) from cell_min_, x fastest.
+  std::size_t dense_cell(std::int64_t kx, std::int64_t ky, std::int64_t kz) const {
+    return static_cast<std::size_t>((kz * cell_count_[1] + ky) * cell_count_[0] + kx);
+  }
 
   double cell_size_ = 0;
   bool dense_ = false;
@@ -133,8 +137,7 @@ void UniformGrid::for_each_candidate_run(const Vec3& x, Fn&& fn) const {
       const std::int64_t kx = cx - cell_min_[0], ky = cy - cell_min_[1], kz = cz - cell_min_[2];
       const bool inside = kx >= 0 && kx < cell_count_[0] && ky >= 0 && ky < cell_count_[1] &&
                           kz >= 0 && kz < cell_count_[2];
-      const auto cell = static_cast<std::size_t>((kz * cell_count_[1] + ky) * cell_count_[0] + kx);
-      if (inside && !block_occupied_[cell]) return;
+      if (inside && !block_occupied_[dense_cell(kx, ky, kz)]) return;
     }
     // Three cells adjacent along x are adjacent in the cell order: one run per (dy, dz) row. A row
     // wholly one cell size or more away is left out, and a row's run is trimmed to the cells
@@ -163,7 +166,7 @@ void UniformGrid::for_each_candidate_run(const Vec3& x, Fn&& fn) const {
         const std::int64_t x_hi = std::min<std::int64_t>(
             std::min(cell_coordinate(x.x() + half), cx + 1) - cell_min_[0], cell_count_[0] - 1);
         if (x_lo > x_hi) continue;
-        const std::size_t row = static_cast<std::size_t>((kz * cell_count_[1] + ky) * cell_count_[0]);
+        const std::size_t row = dense_cell(0, ky, kz);
         const Index begin = bucket_start_[row + static_cast<std::size_t>(x_lo)];
         const Index end = bucket_start_[row + static_cast<std::size_t>(x_hi) + 1];
         if (begin < end) fn(begin, end);

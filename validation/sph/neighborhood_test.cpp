@@ -143,7 +143,8 @@ TEST(Neighborhood, MarkedOccupiedBlocksGiveTheSameLists) {
     ASSERT_EQ(std::vector<Index>(a.of(i).begin(), a.of(i).end()), expected[i]) << "query " << i;
     empty += expected[i].empty();
   }
-  EXPECT_GT(empty, queries.size() / 4);  // the skip was exercised
+  // Many queries have no face within reach, most of them in cells whose block is unmarked.
+  EXPECT_GT(empty, queries.size() / 4);
 }
 
 TEST(Neighborhood, BoundaryQueryEqualsBruteForce) {
