@@ -35,6 +35,7 @@ void UniformGrid::build(std::span<const Vec3> points, double cell_size_m) {
   GSPH_CHECK(points.size() < std::numeric_limits<Index>::max(), "indices are 32-bit (core/types.h)");
   block_occupied_.clear();
   cell_size_ = cell_size_m;
+  inverse_cell_size_ = 1 / cell_size_m;
   const std::size_t n = points.size();
   std::int64_t lo[3] = {0, 0, 0}, hi[3] = {-1, -1, -1};
   for (std::size_t i = 0; i < n; ++i)
@@ -135,25 +136,33 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
 #pragma omp barrier
 #pragma omp single
     list.offsets[0] = 0;
+    // `out` is used as a raw buffer of `count` valid entries: each candidate is written and kept
+    // only if it passes (no data-dependent branch: about half the candidates fail the test).
     resize_discarding(out, previous_count);
-    out.clear();
+    std::size_t count = 0;
+    const Vec3* position = grid_position.data();
+    const Index* index = grid_index.data();
     for (std::size_t i = begin; i < end; ++i) {
       const Vec3 xi = queries[i];
-      const std::size_t first = out.size();
+      // Index max is never a point (the grid checks the count), so nothing is skipped then.
+      const Index skipped = exclude_same_index ? static_cast<Index>(i) : std::numeric_limits<Index>::max();
+      const std::size_t first = count;
       grid.for_each_candidate_run(xi, [&](Index run_begin, Index run_end) {
+        const std::size_t run = run_end - run_begin;
+        if (count + run > out.size()) out.resize(std::max(count + run, 2 * out.size()));
+        Index* dst = out.data() + count;
+        std::size_t kept = 0;
         for (Index s = run_begin; s < run_end; ++s) {
-          const Vec3 d = xi - grid_position[s];
-          if (d.squaredNorm() < radius2) out.push_back(grid_index[s]);
+          const Vec3 d = xi - position[s];
+          dst[kept] = index[s];
+          kept += static_cast<std::size_t>((d.squaredNorm() < radius2) & (index[s] != skipped));
         }
+        count += kept;
       });
-      if (exclude_same_index) {
-        const auto self = std::find(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
-                                    static_cast<Index>(i));
-        if (self != out.end()) out.erase(self);
-      }
-      sort_nearly_sorted(out.data() + first, out.data() + out.size());
-      list.offsets[i + 1] = static_cast<Index>(out.size() - first);
+      sort_nearly_sorted(out.data() + first, out.data() + count);
+      list.offsets[i + 1] = static_cast<Index>(count - first);
     }
+    out.resize(count);
 #pragma omp barrier
 #pragma omp single
     {
@@ -167,7 +176,7 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
       resize_discarding(list.indices, total);
     }
     std::copy(out.begin(), out.end(), list.indices.begin() + list.offsets[begin]);
-    // A buffer that push_back grew holds up to twice its size for the rest of the run.
+    // A buffer that grew by doubling holds up to twice its size for the rest of the run.
     trim_capacity(out);
   }
 }

@@ -66,10 +66,12 @@ class UniformGrid {
   }
 
  private:
-  // floor(x / cell size). std::floor is a library call on the x86-64 baseline (no SSE4.1 round),
-  // and it was 12 % of the search's own time: truncate, then step down for negative fractions.
+  // floor(x / cell size), as a product: a division per coordinate was 8 % of the search's own
+  // time. Rounding is monotone in x, which is all the stencil needs (a point no farther than a
+  // bound gets a cell no farther than the bound's). std::floor is a library call on the x86-64
+  // baseline (no SSE4.1 round): truncate, then step down for negative fractions.
   std::int64_t cell_coordinate(double x) const {
-    const double c = x / cell_size_;
+    const double c = x * inverse_cell_size_;
     const auto truncated = static_cast<std::int64_t>(c);
     return truncated - (c < static_cast<double>(truncated) ? 1 : 0);
   }
@@ -80,6 +82,7 @@ class UniformGrid {
   }
 
   double cell_size_ = 0;
+  double inverse_cell_size_ = 0;
   bool dense_ = false;
   std::int64_t cell_min_[3] = {0, 0, 0};    // dense: cell coordinates of the box's first cell
   std::int64_t cell_count_[3] = {0, 0, 0};  // dense: cells per axis (x fastest)
