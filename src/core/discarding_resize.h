@@ -14,22 +14,22 @@ namespace gsph {
 inline constexpr double kDiscardingResizeHeadroom = 1.1;
 
 // v.size() == n afterwards; its previous elements are unspecified (they may be lost).
-template <class T>
-void resize_discarding(std::vector<T>& v, std::size_t n) {
+template <class T, class Allocator>
+void resize_discarding(std::vector<T, Allocator>& v, std::size_t n) {
   if (n > v.capacity()) {
-    std::vector<T>().swap(v);
+    std::vector<T, Allocator>().swap(v);
     v.reserve(static_cast<std::size_t>(static_cast<double>(n) * kDiscardingResizeHeadroom) + 64);
   }
   v.resize(n);
 }
 
 // Gives back capacity beyond the headroom (after push_back doubled it), keeping the contents.
-template <class T>
-void trim_capacity(std::vector<T>& v) {
+template <class T, class Allocator>
+void trim_capacity(std::vector<T, Allocator>& v) {
   const auto wanted =
       static_cast<std::size_t>(static_cast<double>(v.size()) * kDiscardingResizeHeadroom) + 64;
   if (v.capacity() <= wanted + wanted / 8) return;
-  std::vector<T> trimmed;
+  std::vector<T, Allocator> trimmed;
   trimmed.reserve(wanted);
   trimmed.assign(v.begin(), v.end());
   v.swap(trimmed);

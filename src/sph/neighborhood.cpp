@@ -131,7 +131,7 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
 #pragma omp single
     scratch.thread_indices.resize(std::max(scratch.thread_indices.size(), threads));
     const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
-    std::vector<Index>& out = scratch.thread_indices[t];
+    auto& out = scratch.thread_indices[t];
     const std::size_t previous_count = has_previous ? list.offsets[end] - list.offsets[begin] : 0;
 #pragma omp barrier
 #pragma omp single
@@ -139,6 +139,7 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
     // `out` is used as a raw buffer of `count` valid entries: each candidate is written and kept
     // only if it passes (no data-dependent branch: about half the candidates fail the test).
     resize_discarding(out, previous_count);
+    out.resize(out.capacity());  // the headroom too (not written: UninitializedAllocator)
     std::size_t count = 0;
     const Vec3* position = grid_position.data();
     const Index* index = grid_index.data();

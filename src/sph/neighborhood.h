@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/types.h"
+#include "core/uninitialized_allocator.h"
 
 namespace gsph::sph {
 
@@ -96,8 +97,9 @@ class UniformGrid {
 
 // Per-thread buffers of the list construction, kept between calls to avoid reallocation. Each is
 // sized from the previous list built with it, so one scratch should serve one list.
+// Their elements are written before they are read, so resizing leaves them uninitialised.
 struct NeighborSearchScratch {
-  std::vector<std::vector<Index>> thread_indices;
+  std::vector<std::vector<Index, UninitializedAllocator<Index>>> thread_indices;
 };
 
 // Neighbours within `radius_m` (|x_i - x_j| < radius) of every query among the grid's points.
