@@ -15,10 +15,9 @@ void apply_stiffness_to_velocities(ParticleSet& particles, const StepPairs& pair
     Vec3 sum = Vec3::Zero();
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
       const Index j = fluid.indices[k];
-      const double q_ij = q_i + stiffness[j];
-      // A zero term adds +-0, which leaves a sum that starts at +0 bitwise unchanged; skipping it
-      // saves reading its gradient (the compression-only solves leave most stiffnesses at zero).
-      if (q_ij != 0) sum += (mass[j] * q_ij) * fluid_grad_w[k].cast<double>();
+      // No test for q_ij == 0 (most are, in the compression-only solves): such a term adds +-0,
+      // which leaves a sum that starts at +0 bitwise unchanged, and the branch would mispredict.
+      sum += (mass[j] * (q_i + stiffness[j])) * fluid_grad_w[k].cast<double>();
     }
     if (q_i != 0)
       for (Index k = boundary.offsets[i]; k < boundary.offsets[i + 1]; ++k)
