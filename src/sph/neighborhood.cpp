@@ -146,7 +146,8 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
     for (std::size_t i = begin; i < end; ++i) {
       const Vec3 xi = queries[i];
       // Index max is never a point (the grid checks the count), so nothing is skipped then.
-      const Index skipped = exclude_same_index ? static_cast<Index>(i) : std::numeric_limits<Index>::max();
+      const Index skipped =
+          exclude_same_index ? static_cast<Index>(i) : std::numeric_limits<Index>::max();
       const std::size_t first = count;
       grid.for_each_candidate_run(xi, [&](Index run_begin, Index run_end) {
         const std::size_t run = run_end - run_begin;

@@ -15,8 +15,8 @@ void apply_stiffness_to_velocities(ParticleSet& particles, const StepPairs& pair
     Vec3 sum = Vec3::Zero();
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
       const Index j = fluid.indices[k];
-      // No test for q_ij == 0 (most are, in the compression-only solves): such a term adds +-0,
-      // which leaves a sum that starts at +0 bitwise unchanged, and the branch would mispredict.
+      // No test for q_i + q_j == 0 (most are, in the compression-only solves): such a term adds
+      // +-0, which leaves a sum that starts at +0 bitwise unchanged; the branch mispredicted.
       sum += (mass[j] * (q_i + stiffness[j])) * fluid_grad_w[k].cast<double>();
     }
     if (q_i != 0)
