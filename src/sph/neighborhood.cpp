@@ -120,25 +120,14 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
   const std::span<const Vec3> grid_position = grid.sorted_positions();
   // The previous list of the same queries tells each thread how much its buffer will hold.
   const bool has_previous = list.offsets.size() == n + 1;
+  const std::size_t previous_total = has_previous ? list.offsets[n] : 0;
   list.offsets.resize(n + 1);
-  // One pass: each thread fills the lists of its static block of queries into its own buffer
-  // (counts into offsets), then the blocks are copied into place in block order. Each list is
-  // sorted by index, so the result is independent of the thread count and the grid layout.
-#pragma omp parallel
-  {
-    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-#pragma omp single
-    scratch.thread_indices.resize(std::max(scratch.thread_indices.size(), threads));
-    const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
-    auto& out = scratch.thread_indices[t];
-    const std::size_t previous_count = has_previous ? list.offsets[end] - list.offsets[begin] : 0;
-#pragma omp barrier
-#pragma omp single
-    list.offsets[0] = 0;
-    // `out` is used as a raw buffer of `count` valid entries: each candidate is written and kept
-    // only if it passes (no data-dependent branch: about half the candidates fail the test).
-    resize_discarding(out, previous_count);
+  // Fills the lists of queries [begin, end) into `out` (counts into offsets) and returns how many
+  // entries it wrote; `out` is sized beforehand for `expected` entries. Each candidate is written
+  // and kept only if it passes: no data-dependent branch (about half the candidates fail).
+  auto fill_block = [&](IndexBuffer& out, std::size_t begin, std::size_t end,
+                        std::size_t expected) {
+    resize_discarding(out, expected);
     out.resize(out.capacity());  // the headroom too (not written: UninitializedAllocator)
     std::size_t count = 0;
     const Vec3* position = grid_position.data();
@@ -151,7 +140,11 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
       const std::size_t first = count;
       grid.for_each_candidate_run(xi, [&](Index run_begin, Index run_end) {
         const std::size_t run = run_end - run_begin;
-        if (count + run > out.size()) out.resize(std::max(count + run, 2 * out.size()));
+        if (count + run > out.size()) {
+          out.resize(count);  // so that the reallocation copies only the valid entries
+          out.reserve(std::max(count + run, 2 * count));
+          out.resize(out.capacity());
+        }
         Index* dst = out.data() + count;
         std::size_t kept = 0;
         for (Index s = run_begin; s < run_end; ++s) {
@@ -164,10 +157,28 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
       sort_nearly_sorted(out.data() + first, out.data() + count);
       list.offsets[i + 1] = static_cast<Index>(count - first);
     }
-    out.resize(count);
+    return count;
+  };
+  // One pass: each thread fills the lists of its static block of queries, then the blocks are
+  // placed in block order. Thread 0's block starts the list, so it is written in place (sized for
+  // the whole previous list); the others go through their own buffers and are copied behind it.
+  // Each list is sorted by index, so the result is independent of the thread count and the grid
+  // layout.
+#pragma omp parallel
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+    scratch.thread_indices.resize(std::max(scratch.thread_indices.size(), threads));
+    const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
+    const std::size_t previous_count = has_previous ? list.offsets[end] - list.offsets[begin] : 0;
+#pragma omp barrier
+    IndexBuffer& out = t == 0 ? list.indices : scratch.thread_indices[t];
+    const std::size_t count = fill_block(out, begin, end, t == 0 ? previous_total : previous_count);
 #pragma omp barrier
 #pragma omp single
     {
+      list.offsets[0] = 0;
       std::uint64_t total = 0;
       for (std::size_t i = 0; i < n; ++i) {
         total += list.offsets[i + 1];
@@ -175,10 +186,21 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
       }
       // About 35 pairs per particle at h = 4r: the limit is ~1e8 particles.
       GSPH_CHECK(total < std::numeric_limits<Index>::max(), "pair count fits the 32-bit offsets");
-      resize_discarding(list.indices, total);
+      // Thread 0's entries (its block ends at query n / threads) stay; growing past the capacity
+      // copies only them.
+      list.indices.resize(list.offsets[n / threads]);
+      if (total > list.indices.capacity())
+        list.indices.reserve(
+            static_cast<std::size_t>(static_cast<double>(total) * kDiscardingResizeHeadroom) + 64);
+      list.indices.resize(total);
     }
-    std::copy(out.begin(), out.end(), list.indices.begin() + list.offsets[begin]);
+    if (t > 0) {
+      std::copy(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(count),
+                list.indices.begin() + list.offsets[begin]);
+      out.resize(count);
+    }
     // A buffer that grew by doubling holds up to twice its size for the rest of the run.
+#pragma omp barrier
     trim_capacity(out);
   }
 }

@@ -13,10 +13,14 @@
 
 namespace gsph::sph {
 
+// Index storage of the neighbour search. Its elements are written before they are read, so
+// resizing leaves them uninitialised (no zero-fill of a buffer that is about to be overwritten).
+using IndexBuffer = std::vector<Index, UninitializedAllocator<Index>>;
+
 // Compressed neighbour lists: the neighbours of query i are indices[offsets[i] .. offsets[i+1]).
 struct NeighborList {
   std::vector<Index> offsets;  // [n_queries + 1]
-  std::vector<Index> indices;  // [total pairs], into the searched point set
+  IndexBuffer indices;         // [total pairs], into the searched point set
 
   std::size_t query_count() const { return offsets.empty() ? 0 : offsets.size() - 1; }
   Index count(Index i) const { return offsets[i + 1] - offsets[i]; }
@@ -95,11 +99,11 @@ class UniformGrid {
   std::vector<std::uint8_t> block_occupied_; // [bucket_count] or empty, see mark_occupied_blocks
 };
 
-// Per-thread buffers of the list construction, kept between calls to avoid reallocation. Each is
-// sized from the previous list built with it, so one scratch should serve one list.
-// Their elements are written before they are read, so resizing leaves them uninitialised.
+// Buffers of the list construction for threads 1, 2, ... (thread 0 writes into the list itself),
+// kept between calls to avoid reallocation. Each is sized from the previous list built with it,
+// so one scratch should serve one list.
 struct NeighborSearchScratch {
-  std::vector<std::vector<Index, UninitializedAllocator<Index>>> thread_indices;
+  std::vector<IndexBuffer> thread_indices;
 };
 
 // Neighbours within `radius_m` (|x_i - x_j| < radius) of every query among the grid's points.
