@@ -13,12 +13,28 @@ namespace gsph {
 // keeps reallocations to a handful per run.
 inline constexpr double kDiscardingResizeHeadroom = 1.1;
 
+// The capacity a reallocation for n elements gets.
+inline std::size_t capacity_with_headroom(std::size_t n) {
+  return static_cast<std::size_t>(static_cast<double>(n) * kDiscardingResizeHeadroom) + 64;
+}
+
 // v.size() == n afterwards; its previous elements are unspecified (they may be lost).
 template <class T, class Allocator>
 void resize_discarding(std::vector<T, Allocator>& v, std::size_t n) {
   if (n > v.capacity()) {
     std::vector<T, Allocator>().swap(v);
-    v.reserve(static_cast<std::size_t>(static_cast<double>(n) * kDiscardingResizeHeadroom) + 64);
+    v.reserve(capacity_with_headroom(n));
+  }
+  v.resize(n);
+}
+
+// v.size() == n afterwards with its first `keep` elements kept (keep <= v.size()), the others
+// unspecified: a reallocation copies only those `keep` and gives the new buffer the headroom.
+template <class T, class Allocator>
+void resize_keeping(std::vector<T, Allocator>& v, std::size_t keep, std::size_t n) {
+  if (n > v.capacity()) {
+    v.resize(keep);
+    v.reserve(capacity_with_headroom(n));
   }
   v.resize(n);
 }
@@ -26,8 +42,7 @@ void resize_discarding(std::vector<T, Allocator>& v, std::size_t n) {
 // Gives back capacity beyond the headroom (after push_back doubled it), keeping the contents.
 template <class T, class Allocator>
 void trim_capacity(std::vector<T, Allocator>& v) {
-  const auto wanted =
-      static_cast<std::size_t>(static_cast<double>(v.size()) * kDiscardingResizeHeadroom) + 64;
+  const std::size_t wanted = capacity_with_headroom(v.size());
   if (v.capacity() <= wanted + wanted / 8) return;
   std::vector<T, Allocator> trimmed;
   trimmed.reserve(wanted);

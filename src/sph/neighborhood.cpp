@@ -140,9 +140,8 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
       const std::size_t first = count;
       grid.for_each_candidate_run(xi, [&](Index run_begin, Index run_end) {
         const std::size_t run = run_end - run_begin;
-        if (count + run > out.size()) {
-          out.resize(count);  // so that the reallocation copies only the valid entries
-          out.reserve(std::max(count + run, 2 * count));
+        if (count + run > out.size()) {  // doubling: this runs inside the query loop
+          resize_keeping(out, count, std::max(count + run, 2 * count));
           out.resize(out.capacity());
         }
         Index* dst = out.data() + count;
@@ -186,13 +185,8 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
       }
       // About 35 pairs per particle at h = 4r: the limit is ~1e8 particles.
       GSPH_CHECK(total < std::numeric_limits<Index>::max(), "pair count fits the 32-bit offsets");
-      // Thread 0's entries (its block ends at query n / threads) stay; growing past the capacity
-      // copies only them.
-      list.indices.resize(list.offsets[n / threads]);
-      if (total > list.indices.capacity())
-        list.indices.reserve(
-            static_cast<std::size_t>(static_cast<double>(total) * kDiscardingResizeHeadroom) + 64);
-      list.indices.resize(total);
+      // Thread 0's entries (its block ends at query n / threads) stay.
+      resize_keeping(list.indices, list.offsets[n / threads], total);
     }
     if (t > 0) {
       std::copy(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(count),

@@ -1,5 +1,5 @@
 // Pins the growth rule of the per-step tables (core/discarding_resize.h): a fixed headroom instead
-// of std::vector's doubling, and trimming that keeps the contents.
+// of std::vector's doubling, growth that keeps a prefix, and trimming that keeps the contents.
 #include <gtest/gtest.h>
 
 #include <numeric>
@@ -32,6 +32,29 @@ TEST(DiscardingResize, WithinTheCapacityKeepsTheBuffer) {
   resize_discarding(v, 10);
   EXPECT_EQ(v.data(), buffer);
   EXPECT_EQ(v.size(), 10u);
+}
+
+TEST(ResizeKeeping, ReallocationKeepsThePrefixAndGetsTheHeadroom) {
+  std::vector<int> v(1000);
+  std::iota(v.begin(), v.end(), 0);
+  v.resize(v.capacity());  // full: any growth reallocates
+  const std::size_t n = 3 * v.size();
+  resize_keeping(v, 100, n);
+  EXPECT_EQ(v.size(), n);
+  EXPECT_EQ(v.capacity(), headroom_capacity(n));
+  for (int k = 0; k < 100; ++k) ASSERT_EQ(v[k], k);
+}
+
+TEST(ResizeKeeping, WithinTheCapacityKeepsTheBufferAndItsContents) {
+  std::vector<int> v;
+  v.reserve(2000);
+  v.resize(1000);
+  std::iota(v.begin(), v.end(), 0);
+  const int* buffer = v.data();
+  resize_keeping(v, 1000, 1500);
+  EXPECT_EQ(v.data(), buffer);
+  EXPECT_EQ(v.size(), 1500u);
+  for (int k = 0; k < 1000; ++k) ASSERT_EQ(v[k], k);
 }
 
 TEST(TrimCapacity, GivesBackDoubledCapacityAndKeepsTheContents) {
