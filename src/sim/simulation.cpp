@@ -138,10 +138,11 @@ void Simulation::refresh_geometry() {
   StageClock clock;
   sph::update_neighbors(neighbors_, fluid_.position_m, boundary_.size() > 0 ? &boundary_.grid : nullptr,
                         boundary_.position_m, kernel_.support_radius_m());
-  sph::compute_pair_kernels(pairs_, kernel_, fluid_.position_m, boundary_.position_m, neighbors_);
+  sph::compute_pair_kernels(pairs_, kernel_, fluid_.position_m, fluid_.mass_kg, boundary_.position_m,
+                            neighbors_);
   clock.lap(stage_times_.neighbor_search_s);
   const sph::StepPairs pairs{neighbors_, pairs_, boundary_.mass_kg};
-  sph::compute_density_and_factor(fluid_, pairs, kernel_, factor_);  // BK17 Eq. 11
+  sph::compute_density_and_factor(fluid_, pairs, factor_);  // BK17 Eq. 11
   clock.lap(stage_times_.density_and_factor_s);
   geometry_valid_ = true;
 }

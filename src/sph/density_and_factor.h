@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "core/particle_set.h"
-#include "sph/kernels.h"
 #include "sph/pair_kernels.h"
 
 namespace gsph::sph {
@@ -16,7 +15,8 @@ namespace gsph::sph {
 // factor_i is the paper's alpha_i / rho_i: with it the stiffness of a solve is
 // q_i = (error_i / dt^k) * factor_i = p_i / rho_i^2 directly. Boundary particles do not move, so they
 // appear only in the first (own-particle) term. factor_i = 0 for a particle without neighbours.
+// The fluid sums come from pairs.kernels.fluid_sums (compute_pair_kernels on these particles).
 void compute_density_and_factor(ParticleSet& particles, const StepPairs& pairs,
-                                const Kernel& kernel, std::vector<double>& factor);
+                                std::vector<double>& factor);
 
 }  // namespace gsph::sph

@@ -1,43 +1,80 @@
 #include "sph/pair_kernels.h"
 
 #include "core/discarding_resize.h"
+#include "core/errors.h"
 
 namespace gsph::sph {
 
 namespace {
-// grad W (and W if `w` is given) of every pair from one distance per pair (Kernel::value and
-// Kernel::gradient would each take the norm): grad_i W = dW/dr(q) / r * r_ij, zero at r = 0 and
-// beyond the support, exactly as Kernel::gradient computes it.
-template <class Gradient>
-void fill_pairs(const NeighborList& list, const Kernel& kernel, std::span<const Vec3> queries,
-                std::span<const Vec3> points, std::vector<double>* w, std::vector<Gradient>& grad_w) {
-  if (w != nullptr) resize_discarding(*w, list.indices.size());
+// grad_i W = dW/dr(q) / r * r_ij from the pair's distance r (Kernel::gradient would take the norm
+// again): zero at r = 0 and beyond the support, exactly as Kernel::gradient computes it. Forced
+// inline: GCC otherwise calls it once per pair.
+[[gnu::always_inline]] inline Vec3 pair_gradient(const Kernel& kernel, const Vec3& r_ij, double r) {
+  const double h = kernel.support_radius_m();
+  const double q = r / h;
+  return (q >= 1.0 || r <= 1e-12 * h) ? Vec3::Zero() : Vec3((kernel.derivative(q) / r) * r_ij);
+}
+
+// Boundary pairs: W and grad W per pair, both read by the solvers.
+void fill_boundary_pairs(const NeighborList& list, const Kernel& kernel,
+                         std::span<const Vec3> queries, std::span<const Vec3> points,
+                         std::vector<double>& w, std::vector<Vec3>& grad_w) {
+  resize_discarding(w, list.indices.size());
   resize_discarding(grad_w, list.indices.size());
   const std::size_t n = list.query_count();
-  const double h = kernel.support_radius_m();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 x_i = queries[i];
     for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
       const Vec3 r_ij = x_i - points[list.indices[k]];
       const double r = r_ij.norm();
-      const double q = r / h;
-      if (w != nullptr) (*w)[k] = kernel.value(r);
-      const Vec3 g =
-          (q >= 1.0 || r <= 1e-12 * h) ? Vec3::Zero() : Vec3((kernel.derivative(q) / r) * r_ij);
-      grad_w[k] = g.cast<typename Gradient::Scalar>();
+      w[k] = kernel.value(r);
+      grad_w[k] = pair_gradient(kernel, r_ij, r);
     }
+  }
+}
+
+// Fluid pairs: the (rounded) gradient per pair, and per particle the sums the densities and
+// factors take over its pairs, from the same distance and the same rounded gradient, in list
+// order, so they equal the sums of a separate pass over the table bitwise.
+void fill_fluid_pairs(const NeighborList& list, const Kernel& kernel,
+                      std::span<const Vec3> positions, std::span<const double> mass_kg,
+                      std::vector<PairGradient>& grad_w, std::vector<FluidPairSums>& sums) {
+  resize_discarding(grad_w, list.indices.size());
+  const std::size_t n = list.query_count();
+  sums.resize(n);
+  const double w0 = kernel.value_at_zero();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 x_i = positions[i];
+    double density = mass_kg[i] * w0;
+    Vec3 mass_grad_sum = Vec3::Zero();
+    double mass_grad_squares = 0;
+    for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
+      const Index j = list.indices[k];
+      const Vec3 r_ij = x_i - positions[j];
+      const double r = r_ij.norm();
+      grad_w[k] = pair_gradient(kernel, r_ij, r).cast<PairGradient::Scalar>();
+      const double m_j = mass_kg[j];
+      density += m_j * kernel.value(r);
+      const Vec3 mass_grad = m_j * stored_gradient(grad_w[k]);
+      mass_grad_sum += mass_grad;
+      mass_grad_squares += mass_grad.squaredNorm();
+    }
+    sums[i] = {density, mass_grad_sum, mass_grad_squares};
   }
 }
 }  // namespace
 
 void compute_pair_kernels(PairKernels& pairs, const Kernel& kernel,
                           std::span<const Vec3> fluid_positions_m,
+                          std::span<const double> fluid_mass_kg,
                           std::span<const Vec3> boundary_positions_m, const Neighborhood& neighbors) {
-  fill_pairs(neighbors.fluid, kernel, fluid_positions_m, fluid_positions_m, nullptr,
-             pairs.fluid_grad_w);
-  fill_pairs(neighbors.boundary, kernel, fluid_positions_m, boundary_positions_m, &pairs.boundary_w,
-             pairs.boundary_grad_w);
+  GSPH_CHECK(fluid_mass_kg.size() == fluid_positions_m.size(), "one mass per fluid particle");
+  fill_fluid_pairs(neighbors.fluid, kernel, fluid_positions_m, fluid_mass_kg, pairs.fluid_grad_w,
+                   pairs.fluid_sums);
+  fill_boundary_pairs(neighbors.boundary, kernel, fluid_positions_m, boundary_positions_m,
+                      pairs.boundary_w, pairs.boundary_grad_w);
 }
 
 }  // namespace gsph::sph

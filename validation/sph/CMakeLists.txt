@@ -1,3 +1,3 @@
 gsph_add_test(sph_test
-  SOURCES kernels_test.cpp neighborhood_test.cpp dfsph_test.cpp
+  SOURCES kernels_test.cpp neighborhood_test.cpp dfsph_test.cpp pair_kernels_test.cpp
   LIBS gsph_sph gsph_cases)

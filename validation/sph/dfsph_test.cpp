@@ -41,8 +41,9 @@ Cluster make_cluster(const Kernel& kernel) {
   finalize_boundary(c.boundary, kernel, 1000);
   update_neighbors(c.neighbors, c.fluid.position_m, &c.boundary.grid, c.boundary.position_m,
                    kernel.support_radius_m());
-  compute_pair_kernels(c.pairs, kernel, c.fluid.position_m, c.boundary.position_m, c.neighbors);
-  compute_density_and_factor(c.fluid, {c.neighbors, c.pairs, c.boundary.mass_kg}, kernel, c.factor);
+  compute_pair_kernels(c.pairs, kernel, c.fluid.position_m, c.fluid.mass_kg, c.boundary.position_m,
+                       c.neighbors);
+  compute_density_and_factor(c.fluid, {c.neighbors, c.pairs, c.boundary.mass_kg}, c.factor);
   return c;
 }
 
@@ -128,8 +129,8 @@ std::vector<double> container_start_densities(BoundaryVolume volume) {
   PairKernels pairs;
   std::vector<double> factor;
   update_neighbors(neighbors, fluid.position_m, &walls.grid, walls.position_m, kernel.support_radius_m());
-  compute_pair_kernels(pairs, kernel, fluid.position_m, walls.position_m, neighbors);
-  compute_density_and_factor(fluid, {neighbors, pairs, walls.mass_kg}, kernel, factor);
+  compute_pair_kernels(pairs, kernel, fluid.position_m, fluid.mass_kg, walls.position_m, neighbors);
+  compute_density_and_factor(fluid, {neighbors, pairs, walls.mass_kg}, factor);
   return fluid.density_kg_m3;
 }
 
