@@ -49,8 +49,10 @@ using PreDensitySolveHook = std::function<void(const DensitySolveContext&)>;
 // Wall time of each stage of the step, summed over the steps taken by this object (not part of
 // the state: a resumed run counts from zero). Only reported (summary.json), never compared.
 struct StageWallTimes {
-  double neighbor_search_s = 0;     // grid, neighbour lists, pair kernels (and spatial reordering)
-  double density_and_factor_s = 0;  // densities and DFSPH factors (BK17 Eq. 11)
+  // Grid, neighbour lists, pair kernels with the fluid sums of densities and factors (taken in
+  // the same pass), and spatial reordering.
+  double neighbor_search_s = 0;
+  double density_and_factor_s = 0;  // boundary terms of densities and DFSPH factors (BK17 Eq. 11)
   double non_pressure_forces_s = 0; // viscosity, time step, velocity prediction, XSPH
   double density_solve_s = 0;
   double advect_s = 0;              // advection and boundary clamp
