@@ -47,7 +47,8 @@ RelaxationReport relax_particles(ParticleSet& particles, const RelaxationSetting
                           kernel.support_radius_m());
     sph::compute_pair_kernels(kernels, kernel, particles.position_m, particles.mass_kg, no_boundary,
                               neighbors);
-    sph::compute_density_and_factor(particles, sph::StepPairs{neighbors, kernels, {}}, factor);  // BK17 Eq. 11
+    // BK17 Eq. 11
+    sph::compute_density_and_factor(particles, sph::StepPairs{neighbors, kernels, {}}, factor);
   };
   compute_densities();
   report.initial_compression_percent = mean_compression_percent(particles, rho0);

@@ -39,11 +39,14 @@ class Kernel {
 
   // grad_i W(x_i - x_j): the gradient with respect to x_i, given r_ij = x_i - x_j. It points along
   // r_ij times dW/dr < 0, i.e. from i towards j. Zero at r = 0 and for |r| >= h.
-  Vec3 gradient(const Vec3& r_ij) const {
-    const double r = r_ij.norm();
-    const double q = r / h_;
-    if (q >= 1.0 || r <= 1e-12 * h_) return Vec3::Zero();
-    return (derivative(q) / r) * r_ij;
+  Vec3 gradient(const Vec3& r_ij) const { return gradient(r_ij, r_ij.norm()); }
+
+  // The same with |r_ij| already known (the pair tables take each distance once). Forced inline:
+  // GCC otherwise calls it once per pair there.
+  [[gnu::always_inline]] Vec3 gradient(const Vec3& r_ij, double distance_m) const {
+    const double q = distance_m / h_;
+    if (q >= 1.0 || distance_m <= 1e-12 * h_) return Vec3::Zero();
+    return (derivative(q) / distance_m) * r_ij;
   }
 
   // dW/dr at q = r/h (1/m^4).

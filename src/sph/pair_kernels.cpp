@@ -6,15 +6,6 @@
 namespace gsph::sph {
 
 namespace {
-// grad_i W = dW/dr(q) / r * r_ij from the pair's distance r (Kernel::gradient would take the norm
-// again): zero at r = 0 and beyond the support, exactly as Kernel::gradient computes it. Forced
-// inline: GCC otherwise calls it once per pair.
-[[gnu::always_inline]] inline Vec3 pair_gradient(const Kernel& kernel, const Vec3& r_ij, double r) {
-  const double h = kernel.support_radius_m();
-  const double q = r / h;
-  return (q >= 1.0 || r <= 1e-12 * h) ? Vec3::Zero() : Vec3((kernel.derivative(q) / r) * r_ij);
-}
-
 // Boundary pairs: W and grad W per pair, both read by the solvers.
 void fill_boundary_pairs(const NeighborList& list, const Kernel& kernel,
                          std::span<const Vec3> queries, std::span<const Vec3> points,
@@ -29,7 +20,7 @@ void fill_boundary_pairs(const NeighborList& list, const Kernel& kernel,
       const Vec3 r_ij = x_i - points[list.indices[k]];
       const double r = r_ij.norm();
       w[k] = kernel.value(r);
-      grad_w[k] = pair_gradient(kernel, r_ij, r);
+      grad_w[k] = kernel.gradient(r_ij, r);
     }
   }
 }
@@ -54,7 +45,7 @@ void fill_fluid_pairs(const NeighborList& list, const Kernel& kernel,
       const Index j = list.indices[k];
       const Vec3 r_ij = x_i - positions[j];
       const double r = r_ij.norm();
-      grad_w[k] = pair_gradient(kernel, r_ij, r).cast<PairGradient::Scalar>();
+      grad_w[k] = kernel.gradient(r_ij, r).cast<PairGradient::Scalar>();
       const double m_j = mass_kg[j];
       density += m_j * kernel.value(r);
       const Vec3 mass_grad = m_j * stored_gradient(grad_w[k]);

@@ -32,9 +32,9 @@ inline Vec3 stored_gradient(const PairGradient& g) {
 // Per fluid particle, the sums over its fluid pairs that the density and the DFSPH factor take
 // (BK17 Eq. 11), in list order; the boundary terms are added to them afterwards.
 struct FluidPairSums {
-  double density_kg_m3 = 0;    // m_i W(0) + sum_j m_j W_ij
-  Vec3 mass_grad_sum;          // sum_j m_j grad_i W_ij
-  double mass_grad_squares = 0;  // sum_j |m_j grad_i W_ij|^2
+  double density_kg_m3 = 0;              // m_i W(0) + sum_j m_j W_ij
+  Vec3 mass_grad_sum = Vec3::Zero();      // sum_j m_j grad_i W_ij
+  double mass_grad_squares = 0;           // sum_j |m_j grad_i W_ij|^2
 };
 
 struct PairKernels {
