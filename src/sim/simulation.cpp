@@ -95,8 +95,8 @@ const StepStats& Simulation::step() {
     sph::apply_aabb_boundary(fluid_, b.box_min_m, b.box_max_m, 0.0, sph::AabbBoundarySettings{});
   clock.lap(stage_times_.advect_s);
   if (spatial_reorder_interval_steps > 0 && (step_ + 1) % spatial_reorder_interval_steps == 0) {
-    // The grid's cell order: neighbours then sit in a few contiguous index ranges, and each
-    // candidate run of the search is already sorted by index.
+    // The grid's cell order: neighbours then sit in a few contiguous index ranges (cache locality
+    // of every gather over the lists).
     neighbors_.fluid_grid.build(fluid_.position_m, kernel_.support_radius_m());
     fluid_.permute(neighbors_.fluid_grid.sorted_indices());
   }

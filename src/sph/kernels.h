@@ -44,9 +44,34 @@ class Kernel {
   // The same with |r_ij| already known (the pair tables take each distance once). Forced inline:
   // GCC otherwise calls it once per pair there.
   [[gnu::always_inline]] Vec3 gradient(const Vec3& r_ij, double distance_m) const {
-    const double q = distance_m / h_;
-    if (q >= 1.0 || distance_m <= 1e-12 * h_) return Vec3::Zero();
-    return (derivative(q) / distance_m) * r_ij;
+    if (distance_m <= 1e-12 * h_) return Vec3::Zero();
+    return pair_terms(distance_m).gradient_over_distance * r_ij;
+  }
+
+  // W(r) and (dW/dr) / r at one distance: grad_i W = gradient_over_distance * r_ij.
+  struct PairTerms {
+    double value;
+    double gradient_over_distance;  // 1/m^5
+  };
+
+  // The form the pair tables evaluate once per pair; it equals value() and derivative() / r to
+  // round-off. The factor q / r = 1/h removes two of derivative()'s three divisions, and the
+  // spline's two parts are both evaluated and one selected: on a lattice of spacing h/2 the
+  // nearest neighbours sit at q = 0.5, where a branch mispredicts.
+  [[gnu::always_inline]] PairTerms pair_terms(double distance_m) const {
+    const double q = distance_m * inverse_h_;
+    if (q >= 1.0) return {0.0, 0.0};
+    const double f = 1.0 - q;
+    if (type_ == KernelType::cubic_spline) {
+      const bool inner = q <= 0.5;
+      const double inner_w = sigma_ * (6.0 * q * q * (q - 1.0) + 1.0);
+      const double outer_w = sigma_ * 2.0 * f * f * f;
+      const double inner_g = gradient_scale_ * (3.0 * q - 2.0);  // 6 sigma q (3q - 2) / (h r)
+      const double outer_g = -gradient_scale_ * f * f / q;       // -6 sigma (1 - q)^2 / (h r)
+      return {inner ? inner_w : outer_w, inner ? inner_g : outer_g};
+    }
+    const double f3 = f * f * f;  // Wendland: -20 sigma q (1 - q)^3 / (h r)
+    return {sigma_ * f3 * f * (1.0 + 4.0 * q), -gradient_scale_ * f3};
   }
 
   // dW/dr at q = r/h (1/m^4).
@@ -64,7 +89,9 @@ class Kernel {
  private:
   KernelType type_;
   double h_;
+  double inverse_h_;
   double sigma_;
+  double gradient_scale_;  // sigma / h^2 times 6 (cubic spline) or 20 (Wendland C2)
   double w_zero_;
 };
 

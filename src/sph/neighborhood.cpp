@@ -18,16 +18,6 @@ namespace {
 constexpr double kMaxDenseCellsPerPoint = 4;
 constexpr double kMinDenseCells = 4096;
 
-// Insertion sort: linear for the candidate lists of particles stored in grid order (each run of
-// cells then holds increasing indices), and no worse than a general sort for ~30 elements.
-void sort_nearly_sorted(Index* begin, Index* end) {
-  for (Index* p = begin + 1; p < end; ++p) {
-    const Index v = *p;
-    Index* q = p;
-    for (; q > begin && *(q - 1) > v; --q) *q = *(q - 1);
-    *q = v;
-  }
-}
 }  // namespace
 
 void UniformGrid::build(std::span<const Vec3> points, double cell_size_m) {
@@ -153,7 +143,6 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
         }
         count += kept;
       });
-      sort_nearly_sorted(out.data() + first, out.data() + count);
       list.offsets[i + 1] = static_cast<Index>(count - first);
     }
     return count;
@@ -161,8 +150,9 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
   // One pass: each thread fills the lists of its static block of queries, then the blocks are
   // placed in block order. Thread 0's block starts the list, so it is written in place (sized for
   // the whole previous list); the others go through their own buffers and are copied behind it.
-  // Each list is sorted by index, so the result is independent of the thread count and the grid
-  // layout.
+  // Each list is in candidate order (the grid's runs, each by index), which depends only on the
+  // points, so the result is independent of the thread count. The lists are not sorted by index:
+  // the sort cost about 5 % of a step (its shifts mispredict) and no reader needs the order.
 #pragma omp parallel
   {
     const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());

@@ -18,9 +18,9 @@ void fill_boundary_pairs(const NeighborList& list, const Kernel& kernel,
     const Vec3 x_i = queries[i];
     for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
       const Vec3 r_ij = x_i - points[list.indices[k]];
-      const double r = r_ij.norm();
-      w[k] = kernel.value(r);
-      grad_w[k] = kernel.gradient(r_ij, r);
+      const Kernel::PairTerms terms = kernel.pair_terms(r_ij.norm());
+      w[k] = terms.value;
+      grad_w[k] = terms.gradient_over_distance * r_ij;
     }
   }
 }
@@ -44,10 +44,10 @@ void fill_fluid_pairs(const NeighborList& list, const Kernel& kernel,
     for (Index k = list.offsets[i]; k < list.offsets[i + 1]; ++k) {
       const Index j = list.indices[k];
       const Vec3 r_ij = x_i - positions[j];
-      const double r = r_ij.norm();
-      grad_w[k] = kernel.gradient(r_ij, r).cast<PairGradient::Scalar>();
+      const Kernel::PairTerms terms = kernel.pair_terms(r_ij.norm());
+      grad_w[k] = (terms.gradient_over_distance * r_ij).cast<PairGradient::Scalar>();
       const double m_j = mass_kg[j];
-      density += m_j * kernel.value(r);
+      density += m_j * terms.value;
       const Vec3 mass_grad = m_j * stored_gradient(grad_w[k]);
       mass_grad_sum += mass_grad;
       mass_grad_squares += mass_grad.squaredNorm();

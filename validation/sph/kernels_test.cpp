@@ -47,6 +47,28 @@ TEST_P(KernelTest, ScalesAsInverseCubeOfSupport) {
   EXPECT_NEAR(a.value(0.3) / b.value(0.6), 8.0, 1e-12);
 }
 
+TEST_P(KernelTest, PairTermsEqualValueAndDerivative) {
+  // pair_terms is the pair tables' rearranged form of value() and derivative() / r: equal up to
+  // a few roundings. Its q = r * (1/h) may differ from r / h by an ulp, which (1 - q)^k turns into
+  // a relative error of k ulp / (1 - q) near the support's edge, so the bounds are 1e-13 of each
+  // term's scale (W(0) and the gradient factor at q = 0.5). Steps of h / 1000 include q = 0.5,
+  // where the cubic spline changes part, and the outer part's division by q down to q = 1e-3.
+  const double h = 0.05;
+  const Kernel kernel(GetParam(), h);
+  const double gradient_scale = std::abs(kernel.derivative(0.5) / (0.5 * h));
+  for (int k = 1; k < 1000; ++k) {
+    const double r = k * h / 1000;
+    const Kernel::PairTerms terms = kernel.pair_terms(r);
+    EXPECT_NEAR(terms.value, kernel.value(r), 1e-13 * kernel.value_at_zero()) << r;
+    const double expected = kernel.derivative(r / h) / r;
+    EXPECT_NEAR(terms.gradient_over_distance, expected, 1e-13 * gradient_scale) << r;
+  }
+  EXPECT_EQ(kernel.pair_terms(h).value, 0.0);
+  EXPECT_EQ(kernel.pair_terms(h).gradient_over_distance, 0.0);
+  EXPECT_EQ(kernel.pair_terms(1.5 * h).gradient_over_distance, 0.0);
+  EXPECT_EQ(kernel.pair_terms(0.0).value, kernel.value_at_zero());  // no division by q there
+}
+
 INSTANTIATE_TEST_SUITE_P(Kernels, KernelTest,
                          ::testing::Values(KernelType::cubic_spline, KernelType::wendland_c2),
                          [](const auto& info) { return std::string(kernel_name(info.param)); });

@@ -1,6 +1,6 @@
 // Pins the neighbour search: the grid lists equal brute force on random, clustered and lattice sets
-// (points on cell borders, negative coordinates, far outliers), in a fixed order, for any thread
-// count, and the dense and hashed grid layouts give the same lists.
+// (points on cell borders, negative coordinates, far outliers), in a fixed order for any thread
+// count, and the dense and hashed grid layouts give the same sets.
 #include "sph/neighborhood.h"
 
 #include <gtest/gtest.h>
@@ -26,6 +26,14 @@ std::vector<std::vector<Index>> brute_force(std::span<const Vec3> points, std::s
   return result;
 }
 
+// The lists are in the grid's candidate order, not by index: compare them as sorted sets (the
+// brute-force lists are sorted, so a duplicate entry also fails).
+std::vector<Index> sorted_list(const NeighborList& list, std::size_t i) {
+  std::vector<Index> found(list.of(i).begin(), list.of(i).end());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 void expect_equal_to_brute_force(const std::vector<Vec3>& points, double radius) {
   UniformGrid grid;
   grid.build(points, radius);
@@ -33,9 +41,7 @@ void expect_equal_to_brute_force(const std::vector<Vec3>& points, double radius)
   const auto expected = brute_force(points, points, radius, true);
   ASSERT_EQ(list.query_count(), points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    std::vector<Index> found(list.of(i).begin(), list.of(i).end());
-    ASSERT_TRUE(std::is_sorted(found.begin(), found.end()));
-    ASSERT_EQ(found, expected[i]) << "particle " << i;
+    ASSERT_EQ(sorted_list(list, i), expected[i]) << "particle " << i;
   }
 }
 
@@ -64,8 +70,7 @@ TEST(Neighborhood, RebuildingWithMoreOrFewerPairsEqualsBruteForce) {
     find_neighbors(list, scratch, grid, points, radius, true);
     const auto expected = brute_force(points, points, radius, true);
     for (std::size_t i = 0; i < points.size(); ++i) {
-      std::vector<Index> found(list.of(i).begin(), list.of(i).end());
-      ASSERT_EQ(found, expected[i]) << "extent " << extent << ", particle " << i;
+      ASSERT_EQ(sorted_list(list, i), expected[i]) << "extent " << extent << ", particle " << i;
     }
   }
 }
@@ -95,7 +100,7 @@ TEST(Neighborhood, LatticeOnCellBordersEqualsBruteForce) {
   expect_equal_to_brute_force(p, h);
 }
 
-TEST(Neighborhood, DenseAndHashedGridsGiveTheSameLists) {
+TEST(Neighborhood, DenseAndHashedGridsGiveTheSameSets) {
   // A far outlier stretches the bounding box beyond the dense grid's cell budget, so the same
   // points (plus the outlier, which has no neighbours) are searched through the spatial hash.
   const auto dense_points = random_points(4000, 0.3, 8);
@@ -110,8 +115,7 @@ TEST(Neighborhood, DenseAndHashedGridsGiveTheSameLists) {
   ASSERT_EQ(b.query_count(), a.query_count() + 1);
   EXPECT_EQ(b.count(static_cast<Index>(dense_points.size())), 0u);
   for (std::size_t i = 0; i < dense_points.size(); ++i)
-    ASSERT_EQ(std::vector<Index>(a.of(i).begin(), a.of(i).end()),
-              std::vector<Index>(b.of(i).begin(), b.of(i).end())) << "particle " << i;
+    ASSERT_EQ(sorted_list(a, i), sorted_list(b, i)) << "particle " << i;
 }
 
 // A boundary-like grid (points on the faces of a box) with its occupied blocks marked: queries
@@ -139,8 +143,10 @@ TEST(Neighborhood, MarkedOccupiedBlocksGiveTheSameLists) {
   const auto expected = brute_force(faces, queries, radius, false);
   std::size_t empty = 0;
   for (std::size_t i = 0; i < queries.size(); ++i) {
-    ASSERT_EQ(std::vector<Index>(b.of(i).begin(), b.of(i).end()), expected[i]) << "query " << i;
-    ASSERT_EQ(std::vector<Index>(a.of(i).begin(), a.of(i).end()), expected[i]) << "query " << i;
+    ASSERT_EQ(sorted_list(a, i), expected[i]) << "query " << i;
+    // The marks only skip empty blocks: same runs, so the same order too.
+    ASSERT_EQ(std::vector<Index>(b.of(i).begin(), b.of(i).end()),
+              std::vector<Index>(a.of(i).begin(), a.of(i).end())) << "query " << i;
     empty += expected[i].empty();
   }
   // Many queries have no face within reach, most of them in cells whose block is unmarked.
@@ -155,7 +161,7 @@ TEST(Neighborhood, BoundaryQueryEqualsBruteForce) {
   const NeighborList list = find_neighbors(grid, boundary, fluid, 0.07, false);
   const auto expected = brute_force(boundary, fluid, 0.07, false);
   for (std::size_t i = 0; i < fluid.size(); ++i)
-    EXPECT_EQ(std::vector<Index>(list.of(i).begin(), list.of(i).end()), expected[i]);
+    EXPECT_EQ(sorted_list(list, i), expected[i]);
 }
 
 TEST(Neighborhood, SpatialOrderIsAPermutation) {

@@ -1,5 +1,5 @@
 // Pins the pair table of a step: each stored gradient is Kernel::gradient rounded once to
-// PairGradient, and the per-particle fluid sums are exactly (bitwise) the sums over the stored
+// PairGradient, the densities take Kernel::pair_terms' W, and the per-particle fluid sums are exactly (bitwise) the sums over the stored
 // table that a separate pass would take, so that fusing them into the table's pass changes no
 // density and no DFSPH factor.
 #include <gtest/gtest.h>
@@ -42,7 +42,7 @@ TEST(PairKernels, FluidSumsAreTheSumsOverTheStoredTable) {
       for (int d = 0; d < 3; ++d)
         EXPECT_LE(std::abs(pairs.fluid_grad_w[k][d] - exact[d]), 0x1p-24 * std::abs(exact[d]));
       rounded_differently += pairs.fluid_grad_w[k].cast<double>() != exact;
-      density += fluid.mass_kg[j] * kernel.value(r_ij.norm());
+      density += fluid.mass_kg[j] * kernel.pair_terms(r_ij.norm()).value;
       const Vec3 g = fluid.mass_kg[j] * pairs.fluid_grad_w[k].cast<double>();
       mass_grad_sum += g;
       mass_grad_squares += g.squaredNorm();
