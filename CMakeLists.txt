@@ -16,6 +16,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(GSPH_WERROR)
   add_compile_options(-Werror)
 endif()
+include(cmake/instruction_set.cmake)
 # AddressSanitizer + UndefinedBehaviorSanitizer build (scripts/sanitize.sh): any report aborts.
 option(GSPH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(GSPH_SANITIZE)
