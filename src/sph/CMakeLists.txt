@@ -1,6 +1,7 @@
 add_library(gsph_sph
   kernels.cpp
   neighborhood.cpp
+  radius_filter.cpp
   pair_kernels.cpp
   boundary_akinci2012.cpp
   boundary_aabb.cpp

@@ -9,6 +9,7 @@
 
 #include "core/discarding_resize.h"
 #include "core/errors.h"
+#include "sph/radius_filter.h"
 
 namespace gsph::sph {
 
@@ -17,7 +18,6 @@ namespace {
 // outlier stretching the bounding box, the hash keeps memory proportional to the points).
 constexpr double kMaxDenseCellsPerPoint = 4;
 constexpr double kMinDenseCells = 4096;
-
 }  // namespace
 
 void UniformGrid::build(std::span<const Vec3> points, double cell_size_m) {
@@ -113,8 +113,7 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
   const std::size_t previous_total = has_previous ? list.offsets[n] : 0;
   list.offsets.resize(n + 1);
   // Fills the lists of queries [begin, end) into `out` (counts into offsets) and returns how many
-  // entries it wrote; `out` is sized beforehand for `expected` entries. Each candidate is written
-  // and kept only if it passes: no data-dependent branch (about half the candidates fail).
+  // entries it wrote; `out` is sized beforehand for `expected` entries.
   auto fill_block = [&](IndexBuffer& out, std::size_t begin, std::size_t end,
                         std::size_t expected) {
     resize_discarding(out, expected);
@@ -134,14 +133,8 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
           resize_keeping(out, count, std::max(count + run, 2 * count));
           out.resize(out.capacity());
         }
-        Index* dst = out.data() + count;
-        std::size_t kept = 0;
-        for (Index s = run_begin; s < run_end; ++s) {
-          const Vec3 d = xi - position[s];
-          dst[kept] = index[s];
-          kept += static_cast<std::size_t>((d.squaredNorm() < radius2) & (index[s] != skipped));
-        }
-        count += kept;
+        count += keep_within_radius(position + run_begin, index + run_begin, run, xi, radius2,
+                                    skipped, out.data() + count);
       });
       list.offsets[i + 1] = static_cast<Index>(count - first);
     }

@@ -1,3 +1,4 @@
 gsph_add_test(sph_test
   SOURCES kernels_test.cpp neighborhood_test.cpp dfsph_test.cpp pair_kernels_test.cpp
+    radius_filter_test.cpp
   LIBS gsph_sph gsph_cases)

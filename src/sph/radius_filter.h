@@ -1,0 +1,34 @@
+// The neighbour search's innermost loop: of a contiguous run of grid points, keep the indices of
+// those closer than the radius to a query point. Every candidate is written and kept only if it
+// passes, so there is no data-dependent branch (about half the candidates fail). Built for AVX2 +
+// FMA (cmake/instruction_set.cmake), four candidates are tested at once; the result is the scalar
+// loop's, entry for entry (radius_filter_test).
+#pragma once
+#include <cstddef>
+
+#include "core/types.h"
+
+namespace gsph::sph {
+
+// Writes to `kept` the indices index[s] (s < count) with |x - position[s]|^2 < radius2 and
+// index[s] != skipped, in run order, and returns how many. `kept` must have room for `count`.
+// The distance is the one Eigen's squaredNorm gives: (dx^2 + dy^2) + dz^2, the last term fused
+// when the build has FMA.
+std::size_t keep_within_radius_scalar(const Vec3* position, const Index* index, std::size_t count,
+                                      const Vec3& x, double radius2, Index skipped, Index* kept);
+
+#if defined(__AVX2__) && defined(__FMA__)
+std::size_t keep_within_radius_avx2(const Vec3* position, const Index* index, std::size_t count,
+                                    const Vec3& x, double radius2, Index skipped, Index* kept);
+#endif
+
+inline std::size_t keep_within_radius(const Vec3* position, const Index* index, std::size_t count,
+                                      const Vec3& x, double radius2, Index skipped, Index* kept) {
+#if defined(__AVX2__) && defined(__FMA__)
+  return keep_within_radius_avx2(position, index, count, x, radius2, skipped, kept);
+#else
+  return keep_within_radius_scalar(position, index, count, x, radius2, skipped, kept);
+#endif
+}
+
+}  // namespace gsph::sph
