@@ -21,8 +21,9 @@ void compute_non_pressure_accelerations(const ParticleSet& particles, const Step
         const Vec3 x_ij = x_i - particles.position_m[j];
         const Vec3 v_ij = v_i - particles.velocity_m_s[j];
         const double rho_ij = 0.5 * (particles.density_kg_m3[i] + particles.density_kg_m3[j]);
-        viscous += (particles.mass_kg[j] / rho_ij * v_ij.dot(x_ij) /
-                    (x_ij.squaredNorm() + regularisation)) *
+        // One division per pair instead of two.
+        viscous += (particles.mass_kg[j] * v_ij.dot(x_ij) /
+                    (rho_ij * (x_ij.squaredNorm() + regularisation))) *
                    pairs.kernels.fluid_grad_w[k].cast<double>();
       }
     }
