@@ -55,9 +55,8 @@ class Kernel {
   };
 
   // The form the pair tables evaluate once per pair; it equals value() and derivative() / r to
-  // round-off. The factor q / r = 1/h removes two of derivative()'s three divisions, and the
-  // spline's two parts are both evaluated and one selected: on a lattice of spacing h/2 the
-  // nearest neighbours sit at q = 0.5, where a branch mispredicts.
+  // round-off. The factor q / r = 1/h removes two of derivative()'s three divisions (the cubic
+  // spline's outer part keeps one; at q = 0 its value is not selected).
   [[gnu::always_inline]] PairTerms pair_terms(double distance_m) const {
     const double q = distance_m * inverse_h_;
     if (q >= 1.0) return {0.0, 0.0};

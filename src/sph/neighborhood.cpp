@@ -145,7 +145,8 @@ void find_neighbors(NeighborList& list, NeighborSearchScratch& scratch, const Un
   // the whole previous list); the others go through their own buffers and are copied behind it.
   // Each list is in candidate order (the grid's runs, each by index), which depends only on the
   // points, so the result is independent of the thread count. The lists are not sorted by index:
-  // the sort cost about 5 % of a step (its shifts mispredict) and no reader needs the order.
+  // no reader needs the order, and the insertion sort was 2.6 % of a run's instructions and about
+  // a tenth of the search's time (its shifts mispredict).
 #pragma omp parallel
   {
     const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());

@@ -39,7 +39,8 @@ constexpr std::array<std::array<std::uint8_t, 16>, 16> make_compaction_table() {
     unsigned out = 0;
     for (unsigned lane = 0; lane < 4; ++lane)
       if (mask & (1u << lane))
-        for (unsigned b = 0; b < 4; ++b, ++out) table[mask][out] = static_cast<std::uint8_t>(4 * lane + b);
+        for (unsigned b = 0; b < 4; ++b, ++out)
+          table[mask][out] = static_cast<std::uint8_t>(4 * lane + b);
     for (; out < 16; ++out) table[mask][out] = 0x80;
   }
   return table;
@@ -71,16 +72,19 @@ alignas(16) constexpr auto kCompaction = make_compaction_table();
     const __m256d xy = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
     const __m256d d2 = _mm256_fmadd_pd(dz, dz, xy);
     const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(index + s));
-    const unsigned inside = static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(d2, r2, _CMP_LT_OQ)));
+    const unsigned inside =
+        static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(d2, r2, _CMP_LT_OQ)));
     const unsigned is_skipped =
         static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(j, skip))));
     const unsigned mask = inside & ~is_skipped;
-    const __m128i shuffle = _mm_load_si128(reinterpret_cast<const __m128i*>(kCompaction[mask].data()));
+    const __m128i shuffle =
+        _mm_load_si128(reinterpret_cast<const __m128i*>(kCompaction[mask].data()));
     // n <= s, so the four lanes written stay within the room for `count` entries.
     _mm_storeu_si128(reinterpret_cast<__m128i*>(kept + n), _mm_shuffle_epi8(j, shuffle));
     n += static_cast<std::size_t>(std::popcount(mask));
   }
-  return n + keep_within_radius_scalar(position + s, index + s, count - s, x, radius2, skipped, kept + n);
+  return n + keep_within_radius_scalar(position + s, index + s, count - s, x, radius2, skipped,
+                                       kept + n);
 }
 #endif
 

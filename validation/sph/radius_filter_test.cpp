@@ -48,8 +48,8 @@ CandidateRun lattice_run(double h) {
   return run;
 }
 
-std::vector<Index> brute_force(const CandidateRun& run, std::size_t count, const Vec3& x, double radius2,
-                               Index skipped) {
+std::vector<Index> brute_force(const CandidateRun& run, std::size_t count, const Vec3& x,
+                               double radius2, Index skipped) {
   std::vector<Index> kept;
   for (std::size_t s = 0; s < count; ++s)
     if ((x - run.position[s]).squaredNorm() < radius2 && run.index[s] != skipped)
@@ -60,8 +60,8 @@ std::vector<Index> brute_force(const CandidateRun& run, std::size_t count, const
 using Filter = std::size_t (*)(const Vec3*, const Index*, std::size_t, const Vec3&, double, Index,
                                Index*);
 
-std::vector<Index> filtered(Filter filter, const CandidateRun& run, std::size_t count, const Vec3& x,
-                            double radius2, Index skipped) {
+std::vector<Index> filtered(Filter filter, const CandidateRun& run, std::size_t count,
+                            const Vec3& x, double radius2, Index skipped) {
   std::vector<Index> kept(count + 1, 12345);
   const std::size_t n =
       filter(run.position.data(), run.index.data(), count, x, radius2, skipped, kept.data());
@@ -131,7 +131,8 @@ TEST(RadiusFilter, PointsExactlyAtTheRadiusAreDecidedAsByEigensSquaredNorm) {
 TEST(RadiusFilter, DropsTheQuerysOwnIndex) {
   const CandidateRun run = lattice_run(0.04);
   for (const Filter filter : filters()) {
-    const std::vector<Index> kept = filtered(filter, run, run.position.size(), Vec3::Zero(), 1.0, 62);
+    const std::vector<Index> kept =
+        filtered(filter, run, run.position.size(), Vec3::Zero(), 1.0, 62);
     EXPECT_EQ(kept.size(), run.position.size() - 1);
     EXPECT_EQ(std::count(kept.begin(), kept.end(), 62u), 0);
   }
