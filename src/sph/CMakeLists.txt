@@ -14,3 +14,6 @@ add_library(gsph_sph
   time_step.cpp
 )
 target_link_libraries(gsph_sph PUBLIC gsph_core)
+# Every rounding of the search's squared distance fixed, so both of its loops decide alike at any
+# optimisation level (sph/radius_filter.h).
+set_source_files_properties(radius_filter.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

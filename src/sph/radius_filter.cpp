@@ -49,11 +49,8 @@ alignas(16) constexpr auto kCompaction = make_compaction_table();
 
 }  // namespace
 
-// No contraction here: GCC fuses _mm256_add_pd(_mm256_mul_pd(..), ..) like plain a * b + c, which
-// would round x^2 + y^2 once instead of as Eigen does (the at-radius test catches it).
-[[gnu::optimize("fp-contract=off")]] std::size_t keep_within_radius_avx2(
-    const Vec3* position, const Index* index, std::size_t count, const Vec3& x, double radius2,
-    Index skipped, Index* kept) {
+std::size_t keep_within_radius_avx2(const Vec3* position, const Index* index, std::size_t count,
+                                    const Vec3& x, double radius2, Index skipped, Index* kept) {
   const __m256d qx = _mm256_set1_pd(x.x()), qy = _mm256_set1_pd(x.y()), qz = _mm256_set1_pd(x.z());
   const __m256d r2 = _mm256_set1_pd(radius2);
   const __m128i skip = _mm_set1_epi32(static_cast<int>(skipped));
@@ -68,9 +65,9 @@ alignas(16) constexpr auto kCompaction = make_compaction_table();
     const __m256d dx = _mm256_sub_pd(qx, _mm256_blend_pd(u, v, 0b1010));
     const __m256d dy = _mm256_sub_pd(qy, _mm256_shuffle_pd(u, w, 0b0101));
     const __m256d dz = _mm256_sub_pd(qz, _mm256_blend_pd(v, w, 0b1010));
-    // Eigen's order: x^2 and y^2 rounded and added, then z^2 fused into the sum.
+    // The scalar loop's order, every operation rounded: (x^2 + y^2) + z^2.
     const __m256d xy = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
-    const __m256d d2 = _mm256_fmadd_pd(dz, dz, xy);
+    const __m256d d2 = _mm256_add_pd(xy, _mm256_mul_pd(dz, dz));
     const __m128i j = _mm_loadu_si128(reinterpret_cast<const __m128i*>(index + s));
     const unsigned inside =
         static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(d2, r2, _CMP_LT_OQ)));

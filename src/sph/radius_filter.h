@@ -12,8 +12,10 @@ namespace gsph::sph {
 
 // Writes to `kept` the indices index[s] (s < count) with |x - position[s]|^2 < radius2 and
 // index[s] != skipped, in run order, and returns how many. `kept` must have room for `count`.
-// The distance is the one Eigen's squaredNorm gives: (dx^2 + dy^2) + dz^2, the last term fused
-// when the build has FMA.
+// The squared distance is Eigen's squaredNorm, (dx^2 + dy^2) + dz^2, with every operation rounded:
+// radius_filter.cpp is compiled without contraction (src/sph/CMakeLists.txt), because GCC fuses
+// a * b + c differently at different optimisation levels (and in intrinsics too), and the AVX2
+// loop must decide exactly as the scalar one.
 std::size_t keep_within_radius_scalar(const Vec3* position, const Index* index, std::size_t count,
                                       const Vec3& x, double radius2, Index skipped, Index* kept);
 

@@ -112,8 +112,9 @@ TEST(RadiusFilter, LatticePointsAtTheRadiusAgreeWithTheScalarTest) {
 
 TEST(RadiusFilter, PointsExactlyAtTheRadiusAreDecidedAsByEigensSquaredNorm) {
   // The radius is set to one candidate's squared distance (so that candidate is dropped: the test
-  // is <) or the next double above it (kept). A loop that rounds the squared distance in another
-  // order than Eigen's disagrees with the brute-force lists in a good share of these cases.
+  // is <) or the next double above it (kept). This file, like the filter, is compiled without
+  // contraction, so the brute force rounds every operation of (dx^2 + dy^2) + dz^2; a loop that
+  // rounds in another order (or fuses a product) disagrees in a good share of these cases.
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 2000; ++trial) {
