@@ -33,6 +33,14 @@ struct DensitySolveSettings {
                                    // implementation's 0.5); 0 = off
   double relaxation = 1.0;  // Jacobi weight omega on each iteration's stiffness, see below
   JacobiUpdate update = JacobiUpdate::compression_only;
+  // The reference implementation warm-starts only particles compressed before the warm start. On
+  // a resting column that error is last step's residual, positive on about half of the particles,
+  // so half start at 0.5 of their pressure and their neighbours at 0; the compression-only update
+  // cannot take back what that over-pushes. The hydrostatic column, its velocities set to zero at
+  // 1.5 s, moves at 0.026 m/s after one step of 1e-3 s with that rule and at 1.9e-3 m/s with every
+  // particle warm-started (validation/sim/resting_column_test.cpp). From 1 s to 6 s its largest
+  // speed stays at 0.02-0.08 m/s with that rule; with this one it falls to 2.3e-3 m/s at 6 s.
+  WarmStartParticles warm_start_particles = WarmStartParticles::all;
 };
 
 template <class V>
@@ -43,6 +51,9 @@ void visit_fields(V& v, DensitySolveSettings& s) {
   v.integer("max_iterations", s.max_iterations, Range::closed(1, 1e6), "iterations");
   v.number("warm_start_factor", s.warm_start_factor, Range::closed(0, 1), "of last step's sum");
   v.number("relaxation", s.relaxation, Range::open_closed(0, 1), "Jacobi weight omega");
+  v.choice("warm_start_particles", s.warm_start_particles,
+           {{"all", WarmStartParticles::all}, {"compressed", WarmStartParticles::compressed}},
+           "which particles the warm start applies to (sph/jacobi_update.h)");
   v.choice("update", s.update,
            {{"compression_only", JacobiUpdate::compression_only}, {"projected", JacobiUpdate::projected}},
            "stiffness update rule (sph/jacobi_update.h)");

@@ -51,13 +51,18 @@ SolveReport solve_divergence(ParticleSet& particles, const StepPairs& pairs,
                                             settings.min_neighbors, scratch);
   std::vector<double>& total = particles.kappa_divergence;
   if (settings.warm_start_factor > 0) {
-    // No warm start for neighbour-deficient particles: the solve does not act on them.
+    // No warm start for neighbour-deficient particles: the solve does not act on them. The
+    // reference implementation's rule (compressed particles only) stays here: unlike the density
+    // solve's (density_solve.h), it left a settled hydrostatic column at rest (largest speed
+    // 1.7-2.3e-3 m/s over 0.3 s against 1.6-1.8e-3 without a divergence warm start).
     const NeighborList& fluid = pairs.neighbors.fluid;
     const NeighborList& boundary = pairs.neighbors.boundary;
     for (std::size_t i = 0; i < n; ++i) {
       const int count = static_cast<int>(fluid.count(static_cast<Index>(i)) +
                                          boundary.count(static_cast<Index>(i)));
-      const bool warm = count >= settings.min_neighbors && warm_starts(settings.update, scratch.source[i]);
+      const bool warm =
+          count >= settings.min_neighbors &&
+          warm_starts(settings.update, WarmStartParticles::compressed, scratch.source[i]);
       total[i] = warm ? settings.warm_start_factor * std::max(total[i], 0.0) : 0.0;
     }
     apply_stiffness_to_velocities(particles, pairs, total, dt_s);

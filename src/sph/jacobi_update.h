@@ -19,9 +19,19 @@ inline double increment_source(JacobiUpdate update, double e_i) {
   return update == JacobiUpdate::compression_only ? std::max(e_i, 0.0) : e_i;
 }
 
+// Which particles a compression-only solve warm-starts with last step's stiffness (the projected
+// update warm-starts every particle: it can lower what it does not need).
+enum class WarmStartParticles {
+  // Every particle: a warm start then never depends on the sign of this step's error.
+  all,
+  // Only particles whose error before the warm start is positive (the reference implementation's
+  // rule, SPlisHSPlasH's warmstartPressureSolve).
+  compressed,
+};
+
 // Whether last step's stiffness is reused as the warm start of a particle with error e_i.
-inline bool warm_starts(JacobiUpdate update, double e_i) {
-  return update != JacobiUpdate::compression_only || e_i > 0;
+inline bool warm_starts(JacobiUpdate update, WarmStartParticles particles, double e_i) {
+  return update != JacobiUpdate::compression_only || particles == WarmStartParticles::all || e_i > 0;
 }
 
 }  // namespace gsph::sph

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
 
 #include "io/atomic_file.h"
 #include "sph/kernels.h"
@@ -56,6 +57,37 @@ std::vector<double> shepard_interpolated(const std::vector<Vec3>& x, const std::
   return smoothed;
 }
 
+// The free surface as the level where the kernel-interpolated density sum_j m_j W(x - x_j) falls
+// to rho0 / 2 (on a flat lattice surface it lies half a spacing above the top layer), averaged
+// over vertical lines at spacing 2r through the region more than h from the side walls. Found by
+// bisection between the top layer and h above the highest particle.
+double half_density_surface_m(const std::vector<Vec3>& x, std::span<const double> mass,
+                              const sph::Kernel& kernel, double rho0, const Vec3& lo,
+                              const Vec3& hi, double spacing) {
+  const double h = kernel.support_radius_m();
+  double top = -1e300;
+  for (const Vec3& p : x) top = std::max(top, p.z());
+  auto density_at = [&](const Vec3& point) {
+    double rho = 0;
+    for (std::size_t j = 0; j < x.size(); ++j) rho += mass[j] * kernel.value((point - x[j]).norm());
+    return rho;
+  };
+  double sum = 0;
+  int lines = 0;
+  for (double px = lo.x() + h; px <= hi.x() - h + 1e-12; px += spacing)
+    for (double py = lo.y() + h; py <= hi.y() - h + 1e-12; py += spacing) {
+      double below = top - spacing, above = top + h;
+      if (density_at({px, py, below}) < rho0 / 2) continue;  // no fluid under this line's top
+      for (int k = 0; k < 40; ++k) {
+        const double mid = 0.5 * (below + above);
+        (density_at({px, py, mid}) >= rho0 / 2 ? below : above) = mid;
+      }
+      sum += 0.5 * (below + above);
+      ++lines;
+    }
+  return lines > 0 ? sum / lines : top;
+}
+
 struct L2 {
   double error2 = 0, exact2 = 0;
   void add(double value, double exact) {
@@ -77,6 +109,10 @@ HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides
   const double h = sim::support_radius_m(settings.fluid);
   const double initial_height = settings.fluid_blocks.at(0).max_m.z() - settings.fluid_blocks.at(0).min_m.z();
   const double end = settings.time.end_time_s;
+  const sph::Kernel kernel(settings.fluid.kernel, h);
+  const Vec3 lo = settings.boundary.box_min_m, hi = settings.boundary.box_max_m;
+  const double initial_surface_m = half_density_surface_m(
+      simulation.fluid().position_m, simulation.fluid().mass_kg, kernel, rho0, lo, hi, 2 * r);
   std::vector<double> kinetic_energy;
   WindowMean window;
   while (simulation.time_s() < end * (1 - 1e-12)) {
@@ -88,11 +124,16 @@ HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides
   for (Vec3& x : window.position_m) x /= window.samples;
   for (double& p : window.pressure_pa) p /= window.samples;
   const std::vector<double> settled_pressure =
-      shepard_interpolated(window.position_m, window.pressure_pa, sph::Kernel(settings.fluid.kernel, h));
+      shepard_interpolated(window.position_m, window.pressure_pa, kernel);
 
   HydrostaticMetrics m;
-  // Settled surface: the mean height of the top layer (particles within r of the highest) plus r,
-  // the same convention that makes the initial lattice's surface the block top.
+  // Settled surface H_s: the half-density level. The top layer's mean height plus r, the other
+  // convention, is reported beside it: the summation density compresses the top layers (the top
+  // layer settles at rho0 with half a neighbourhood), so it reads about 1.6 mm below the level
+  // where the pressure extrapolates to zero.
+  m.initial_surface_m = initial_surface_m;
+  m.settled_height_m = half_density_surface_m(fluid.position_m, fluid.mass_kg, kernel, rho0, lo, hi, 2 * r);
+  m.height_change_percent = 100 * std::abs(m.settled_height_m - initial_surface_m) / initial_surface_m;
   double top = -1e300;
   for (const Vec3& x : fluid.position_m) top = std::max(top, x.z());
   double sum = 0;
@@ -102,9 +143,7 @@ HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides
       sum += x.z();
       ++count;
     }
-  m.settled_height_m = sum / count + r;
-  m.height_change_percent = 100 * std::abs(m.settled_height_m - initial_height) / initial_height;
-  const Vec3 lo = settings.boundary.box_min_m, hi = settings.boundary.box_max_m;
+  m.top_layer_height_m = sum / count + r;
   auto interior = [&](const Vec3& x) {
     return x.x() > lo.x() + h && x.x() < hi.x() - h && x.y() > lo.y() + h && x.y() < hi.y() - h &&
            x.z() > lo.z() + h && x.z() < m.settled_height_m - h;
@@ -158,12 +197,15 @@ CaseResult run_hydrostatic(const CaseOptions& options) {
             settings.solver.density.max_density_error_percent,
             "the case's solver tolerance (cases/hydrostatic.json)");
   r.at_most("height_change_percent", m.height_change_percent, 1.0,
-            "issue 3: volume (column height) change <= 1 %");
+            "issue 3: volume (column height) change <= 1 % (H_s against its initial value)");
   r.at_most("late_to_early_kinetic_energy", m.late_to_early_kinetic_energy, 1.0,
             "issue 3: kinetic energy decays (last quarter of the run below the first)");
   r.at_most("final_max_speed_m_s", m.final_max_speed_m_s, m.speed_limit_m_s,
             "issue 3: max speed at the end <= 1e-3 sqrt(|g| H)");
-  r.report("settled_height_m", m.settled_height_m, "top-layer mean + r");
+  r.report("settled_height_m", m.settled_height_m,
+           "H_s: level where the interpolated density falls to rho0 / 2");
+  r.report("initial_surface_m", m.initial_surface_m, "the same on the initial lattice");
+  r.report("top_layer_height_m", m.top_layer_height_m, "mean height of the top layer + r");
   r.report("interior_particles", m.interior_particles, "more than h from walls and surface");
   if (!plot.empty()) r.notes.push_back("plot data (z, p, p_exact): " + plot);
   return r;
