@@ -38,9 +38,12 @@ struct DensitySolveSettings {
   // so half start at 0.5 of their pressure and their neighbours at 0; the compression-only update
   // cannot take back what that over-pushes. The hydrostatic column, its velocities set to zero at
   // 1.5 s, moves at 0.026 m/s after one step of 1e-3 s with that rule and at 1.9e-3 m/s with every
-  // particle warm-started (validation/sim/resting_column_test.cpp). From 1 s to 6 s its largest
-  // speed stays at 0.02-0.08 m/s with that rule; with this one it falls to 2.3e-3 m/s at 6 s.
-  WarmStartParticles warm_start_particles = WarmStartParticles::all;
+  // particle warm-started (validation/sim/resting_column_test.cpp); from 1 s to 6 s its largest
+  // speed stays at 0.02-0.08 m/s with that rule and falls to 2.3e-3 m/s at 6 s with `all`.
+  // The reference rule stays the default: in the splashing default case (cases/default.json, box
+  // boundary) `all` warm-starts particles flying apart and the run blows up at step 320
+  // (117 m/s, against 8 m/s with the reference rule).
+  WarmStartParticles warm_start_particles = WarmStartParticles::compressed;
 };
 
 template <class V>

@@ -1,6 +1,7 @@
-// A column brought to rest must not be kicked by the next step's density solve: the warm start
-// (sph/jacobi_update.h) once gave half of the particles last step's pressure and their neighbours
-// none, and the compression-only iteration cannot take back what that pushes.
+// A column brought to rest must not be kicked by the next step's density solve. The reference
+// implementation's warm start (sph/jacobi_update.h, rule "compressed") gives about half of the
+// particles last step's pressure and their neighbours none, and the compression-only iteration
+// cannot take back what that pushes; the hydrostatic case warm-starts every particle ("all").
 #include <gtest/gtest.h>
 
 #include <string>
