@@ -46,7 +46,8 @@ SolveReport solve_density(ParticleSet& particles, const StepPairs& pairs,
   std::vector<double>& total = particles.kappa_density;
   if (settings.warm_start_factor > 0) {
     for (std::size_t i = 0; i < n; ++i) {
-      const bool warm = warm_starts(settings.update, settings.warm_start_particles, scratch.source[i]);
+      const bool warm =
+          warm_starts(settings.update, settings.warm_start_particles, scratch.source[i]);
       total[i] = warm ? settings.warm_start_factor * std::max(total[i], 0.0) : 0.0;
     }
     apply_stiffness_to_velocities(particles, pairs, total, dt_s);

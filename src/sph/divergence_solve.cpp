@@ -53,8 +53,8 @@ SolveReport solve_divergence(ParticleSet& particles, const StepPairs& pairs,
   if (settings.warm_start_factor > 0) {
     // No warm start for neighbour-deficient particles: the solve does not act on them. The
     // reference implementation's rule (compressed particles only) stays here: unlike the density
-    // solve's (density_solve.h), it left a settled hydrostatic column at rest (largest speed
-    // 1.7-2.3e-3 m/s over 0.3 s against 1.6-1.8e-3 without a divergence warm start).
+    // solve's (density_solve.h), it left a settled hydrostatic column as it was (largest speed
+    // 2.1-2.6e-3 m/s over 0.3 s, against 2.1-2.7e-3 m/s with no warm start in either solve).
     const NeighborList& fluid = pairs.neighbors.fluid;
     const NeighborList& boundary = pairs.neighbors.boundary;
     for (std::size_t i = 0; i < n; ++i) {

@@ -129,7 +129,7 @@ HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides
   HydrostaticMetrics m;
   // Settled surface H_s: the half-density level. The top layer's mean height plus r, the other
   // convention, is reported beside it: the summation density compresses the top layers (the top
-  // layer settles at rho0 with half a neighbourhood), so it reads about 1.6 mm below the level
+  // layer settles at rho0 with half a neighbourhood), so it reads about 1.7 mm below the level
   // where the pressure extrapolates to zero.
   m.initial_surface_m = initial_surface_m;
   m.settled_height_m = half_density_surface_m(fluid.position_m, fluid.mass_kg, kernel, rho0, lo, hi, 2 * r);
