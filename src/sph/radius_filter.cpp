@@ -4,7 +4,7 @@
 #include <bit>
 #include <cstdint>
 
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(__AVX2__)
 #include <immintrin.h>
 #endif
 
@@ -26,7 +26,7 @@ std::size_t keep_within_radius_scalar(const Vec3* __restrict position,
   return n;
 }
 
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(__AVX2__)
 namespace {
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "positions are packed x, y, z triples");

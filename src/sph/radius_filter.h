@@ -1,7 +1,7 @@
 // The neighbour search's innermost loop: of a contiguous run of grid points, keep the indices of
 // those closer than the radius to a query point. Every candidate is written and kept only if it
-// passes, so there is no data-dependent branch (about half the candidates fail). Built for AVX2 +
-// FMA (cmake/instruction_set.cmake), four candidates are tested at once; the result is the scalar
+// passes, so there is no data-dependent branch (about half the candidates fail). Built with AVX2
+// (x86-64-v3, cmake/instruction_set.cmake), four candidates are tested at once; the result is the scalar
 // loop's, entry for entry (radius_filter_test).
 #pragma once
 #include <cstddef>
@@ -19,14 +19,14 @@ namespace gsph::sph {
 std::size_t keep_within_radius_scalar(const Vec3* position, const Index* index, std::size_t count,
                                       const Vec3& x, double radius2, Index skipped, Index* kept);
 
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(__AVX2__)
 std::size_t keep_within_radius_avx2(const Vec3* position, const Index* index, std::size_t count,
                                     const Vec3& x, double radius2, Index skipped, Index* kept);
 #endif
 
 inline std::size_t keep_within_radius(const Vec3* position, const Index* index, std::size_t count,
                                       const Vec3& x, double radius2, Index skipped, Index* kept) {
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(__AVX2__)
   return keep_within_radius_avx2(position, index, count, x, radius2, skipped, kept);
 #else
   return keep_within_radius_scalar(position, index, count, x, radius2, skipped, kept);

@@ -60,8 +60,9 @@ std::vector<double> shepard_interpolated(const std::vector<Vec3>& x, const std::
 // The free surface as the level where the kernel-interpolated density sum_j m_j W(x - x_j) falls
 // to rho0 / 2 (on a flat lattice surface it lies half a spacing above the top layer), averaged
 // over vertical lines at spacing 2r through the region more than h from the side walls. Found by
-// bisection between the top layer and h above the highest particle.
-double half_density_surface_m(const std::vector<Vec3>& x, std::span<const double> mass,
+// bisection between the top layer and h above the highest particle; brute-force sums, as in
+// shepard_interpolated.
+double half_density_surface_m(std::span<const Vec3> x, std::span<const double> mass,
                               const sph::Kernel& kernel, double rho0, const Vec3& lo,
                               const Vec3& hi, double spacing) {
   const double h = kernel.support_radius_m();

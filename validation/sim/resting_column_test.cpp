@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <string>
-#include <vector>
 
 #include "sim/simulation.h"
 #include "validation/cases/case_files.h"
@@ -13,23 +12,19 @@
 namespace gsph::validation {
 namespace {
 
-double max_speed_one_step_from_rest(const std::vector<std::string>& overrides) {
-  sim::Simulation simulation(load_shipped_case("hydrostatic", overrides));
-  while (simulation.time_s() < 1.5 - 1e-9) simulation.step();
-  for (Vec3& v : simulation.fluid().velocity_m_s) v.setZero();
-  return simulation.step().max_speed_m_s;
-}
-
 TEST(RestingColumn, OneStepFromRestStaysBelowFreeFall) {
   const double dt = 1e-3;
-  const std::vector<std::string> fixed_step{"time.mode=fixed", "time.dt_s=" + std::to_string(dt)};
-  const double speed = max_speed_one_step_from_rest(fixed_step);
+  sim::Simulation simulation(
+      load_shipped_case("hydrostatic", {"time.mode=fixed", "time.dt_s=" + std::to_string(dt)}));
+  while (simulation.time_s() < 1.5 - 1e-9) simulation.step();
+  for (Vec3& v : simulation.fluid().velocity_m_s) v.setZero();
+  const double speed = simulation.step().max_speed_m_s;
   // From rest, gravity alone gives every particle g dt; a solve that only counters compression can
   // add to that only the correction of the density error left by the last step (<= 0.01 % on
   // average, about 1e-3 m/s here). Anything faster than free fall is energy the solve put in.
   // Measured: 1.9e-3 m/s with every particle warm-started, 0.026 m/s with the compressed-only rule.
   RecordProperty("max_speed_m_s", std::to_string(speed));
-  EXPECT_LT(speed, 9.81 * dt);
+  EXPECT_LT(speed, simulation.settings().gravity_m_s2.norm() * dt);
 }
 
 }  // namespace

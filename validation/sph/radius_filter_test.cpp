@@ -72,7 +72,7 @@ std::vector<Index> filtered(Filter filter, const CandidateRun& run, std::size_t 
 
 std::vector<Filter> filters() {
   std::vector<Filter> f = {&keep_within_radius_scalar, &keep_within_radius};
-#if defined(__AVX2__) && defined(__FMA__)
+#if defined(__AVX2__)
   f.push_back(&keep_within_radius_avx2);
 #endif
   return f;
