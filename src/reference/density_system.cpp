@@ -1,5 +1,7 @@
 #include "reference/density_system.h"
 
+#include "core/errors.h"
+
 #include "sph/pressure_update.h"
 
 namespace gsph::reference {
@@ -23,6 +25,8 @@ Vec3 own_block(const ParticleSet& particles, const sph::StepPairs& pairs, std::s
 
 SparseMatrix assemble_pressure_acceleration(const ParticleSet& particles,
                                             const sph::StepPairs& pairs) {
+  GSPH_CHECK(pairs.boundary_pressure_factor == 1.0,
+             "the assembled system carries the boundary pressure term once (BoundaryPressure::own)");
   const std::size_t n = particles.size();
   const sph::NeighborList& fluid = pairs.neighbors.fluid;
   std::vector<Triplet> entries;

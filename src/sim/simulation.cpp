@@ -9,6 +9,7 @@
 #include "reference/direct_density_solve.h"
 #include "sph/advect.h"
 #include "sph/boundary_aabb.h"
+#include "sph/boundary_hydrostatic.h"
 #include "sph/density_and_factor.h"
 #include "sph/density_solve.h"
 #include "sph/forces.h"
@@ -70,10 +71,13 @@ const StepStats& Simulation::step() {
   // (computed at the end of the previous step, or here for the first step / after a restore).
   if (!geometry_valid_) refresh_geometry();
   StageClock clock;
-  const sph::StepPairs pairs{neighbors_, pairs_, boundary_.mass_kg};
+  const sph::StepPairs pairs = step_pairs();
   sph::compute_non_pressure_accelerations(fluid_, pairs, settings_.gravity_m_s2,
                                           fluid.kinematic_viscosity_m2_s, kernel_.support_radius_m(),
                                           accel_);
+  if (mirrored_wall_pressure())
+    sph::add_wall_hydrostatic_accelerations(fluid_, pairs, boundary_.position_m,
+                                            settings_.gravity_m_s2, accel_);
   const double dt = sph::choose_time_step(settings_.time.step, fluid_, accel_, previous_dt_s_, r);
   sph::predict_velocities(fluid_, accel_, dt);
   sph::apply_xsph(fluid_, pairs, kernel_, fluid.xsph_factor, xsph_scratch_);
@@ -134,6 +138,15 @@ const StepStats& Simulation::step() {
   return last_;
 }
 
+bool Simulation::mirrored_wall_pressure() const {
+  return settings_.boundary.model == BoundaryModel::akinci2012 &&
+         settings_.boundary.akinci2012.pressure == sph::BoundaryPressure::mirrored_hydrostatic;
+}
+
+sph::StepPairs Simulation::step_pairs() const {
+  return {neighbors_, pairs_, boundary_.mass_kg, mirrored_wall_pressure() ? 2.0 : 1.0};
+}
+
 void Simulation::refresh_geometry() {
   StageClock clock;
   sph::update_neighbors(neighbors_, fluid_.position_m, boundary_.size() > 0 ? &boundary_.grid : nullptr,
@@ -141,8 +154,7 @@ void Simulation::refresh_geometry() {
   sph::compute_pair_kernels(pairs_, kernel_, fluid_.position_m, fluid_.mass_kg, boundary_.position_m,
                             neighbors_);
   clock.lap(stage_times_.neighbor_search_s);
-  const sph::StepPairs pairs{neighbors_, pairs_, boundary_.mass_kg};
-  sph::compute_density_and_factor(fluid_, pairs, factor_);  // BK17 Eq. 11
+  sph::compute_density_and_factor(fluid_, step_pairs(), factor_);  // BK17 Eq. 11
   clock.lap(stage_times_.density_and_factor_s);
   geometry_valid_ = true;
 }

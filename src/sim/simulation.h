@@ -117,6 +117,9 @@ class Simulation {
   void set_up_boundary();
   // Neighbour lists, pair kernels, densities and factors of the current positions.
   void refresh_geometry();
+  // The pairs of the current geometry with the case's boundary pressure model.
+  sph::StepPairs step_pairs() const;
+  bool mirrored_wall_pressure() const;
 
   CaseSettings settings_;
   sph::Kernel kernel_;

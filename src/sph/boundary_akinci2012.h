@@ -21,6 +21,15 @@ namespace gsph::sph {
 // lattice density everywhere, faces, edges and corners alike.
 enum class BoundaryVolume { boundary_neighbors, full_lattice };
 
+// The pressure p_b a boundary particle carries in the pressure force on fluid particle i.
+// own: the term -m_b p_i / rho_i^2 gradW_ib once (Akinci 2012 Eq. 10, the reference
+// implementation): a wall then pushes the first layer with half the force a fluid layer at p_i
+// would, and on a resting column that layer sinks towards the floor (2 mm at 1.5 s, 3,573 Pa
+// against 1,913 Pa hydrostatic). mirrored_hydrostatic: -m_b (p_i + p_b) / rho_i^2 gradW_ib with
+// p_b = p_i + rho_i g.(x_b - x_i) (Adami, Hu & Adams 2012, Eq. 27 for a static wall), the
+// pressure a fluid lattice continued into the wall would have (sph/boundary_hydrostatic.h).
+enum class BoundaryPressure { own, mirrored_hydrostatic };
+
 struct AkinciBoundarySettings {
   BoundaryVolume volume = BoundaryVolume::boundary_neighbors;
   // Lattice layers per wall. Two layers at spacing 2r cover the support h = 4r behind the
@@ -39,6 +48,7 @@ struct AkinciBoundarySettings {
   // the first layer (where its density reaches rho0), and a clamp the solver cannot see would
   // hold the column up (measured: 0.33 % mean compression of a resting column with a clamp at r).
   bool clamp_to_box = true;
+  BoundaryPressure pressure = BoundaryPressure::own;
 };
 
 template <class V>
@@ -50,6 +60,11 @@ void visit_fields(V& v, AkinciBoundarySettings& s) {
   v.integer("layers", s.layers, Range::closed(1, 8), "lattice layers of spacing 2r per wall");
   v.number("wall_gap_spacings", s.wall_gap_spacings, Range::closed(0, 1), "spacings 2r");
   v.boolean("clamp_to_box", s.clamp_to_box, "also clamp particles into the container");
+  v.choice("pressure", s.pressure,
+           {{"own", BoundaryPressure::own},
+            {"mirrored_hydrostatic", BoundaryPressure::mirrored_hydrostatic}},
+           "p_b in the wall pressure force: p_i once (Akinci 2012) | p_i + p_i + rho_i g.(x_b - x_i) "
+           "(Adami et al. 2012)");
 }
 
 struct BoundaryParticles {

@@ -37,9 +37,10 @@ struct DensitySolveSettings {
   // a resting column that error is last step's residual, positive on about half of the particles,
   // so half start at 0.5 of their pressure and their neighbours at 0; the compression-only update
   // cannot take back what that over-pushes. The hydrostatic column, its velocities set to zero at
-  // 1.5 s, moves at 0.026 m/s after one step of 1e-3 s with that rule and at 1.9e-3 m/s with every
-  // particle warm-started (validation/sim/resting_column_test.cpp); from 1 s to 6 s its largest
-  // speed stays at 0.02-0.08 m/s with that rule and falls to 2.3e-3 m/s at 6 s with `all`.
+  // 1.5 s, moves at 0.034 m/s after one step of 1e-3 s with that rule and at 1.2e-3 m/s with every
+  // particle warm-started (validation/sim/resting_column_test.cpp; 0.026 and 1.9e-3 m/s with the
+  // published wall volumes and term); from 1 s to 6 s its largest speed stayed at 0.02-0.08 m/s
+  // with that rule and fell to 2.3e-3 m/s at 6 s with `all` (published walls).
   // The reference rule stays the default: in the splashing default case (cases/default.json, box
   // boundary) `all` warm-starts particles flying apart and the run blows up at step 320
   // (117 m/s, against 8 m/s with the reference rule).

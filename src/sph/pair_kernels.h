@@ -55,6 +55,10 @@ struct StepPairs {
   const Neighborhood& neighbors;
   const PairKernels& kernels;
   std::span<const double> boundary_mass_kg;  // rho0 * Psi_b per boundary particle (empty: none)
+  // Multiples of q_i = p_i / rho_i^2 in the boundary pressure term: 1 for p_b = p_i applied once
+  // (BoundaryPressure::own), 2 for the mirrored pressure p_i + p_b (mirrored_hydrostatic, whose
+  // p_b - p_i part is the known acceleration of sph/boundary_hydrostatic.h).
+  double boundary_pressure_factor = 1.0;
 };
 
 }  // namespace gsph::sph

@@ -19,9 +19,11 @@ void apply_stiffness_to_velocities(ParticleSet& particles, const StepPairs& pair
       // +-0, which leaves a sum that starts at +0 bitwise unchanged; the branch mispredicted.
       sum += (mass[j] * (q_i + stiffness[j])) * fluid_grad_w[k].cast<double>();
     }
+    const double q_boundary = pairs.boundary_pressure_factor * q_i;
     if (q_i != 0)
       for (Index k = boundary.offsets[i]; k < boundary.offsets[i + 1]; ++k)
-        sum += (pairs.boundary_mass_kg[boundary.indices[k]] * q_i) * pairs.kernels.boundary_grad_w[k];
+        sum += (pairs.boundary_mass_kg[boundary.indices[k]] * q_boundary) *
+               pairs.kernels.boundary_grad_w[k];
     particles.velocity_m_s[i] -= scale * sum;
   }
 }

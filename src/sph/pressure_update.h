@@ -1,8 +1,8 @@
 // The velocity change that both DFSPH solves apply for a field of stiffnesses q_i = p_i / rho_i^2:
-// dv_i = -scale * ( sum_j m_j (q_i + q_j) gradW_ij + sum_b rho0 Psi_b q_i gradW_ib )
-// (Bender & Koschier 2017, Eq. 9 and Eq. 12; the boundary term mirrors the pressure of i onto the
-// static boundary particle as in Akinci et al. 2012, with a single factor so that it matches the
-// boundary term of the DFSPH factor). The fluid part is pairwise antisymmetric: it conserves
+// dv_i = -scale * ( sum_j m_j (q_i + q_j) gradW_ij + c sum_b rho0 Psi_b q_i gradW_ib )
+// (Bender & Koschier 2017, Eq. 9 and Eq. 12; the boundary term carries the pressure of i onto the
+// static boundary particle as in Akinci et al. 2012, c = pairs.boundary_pressure_factor times,
+// the same c as in the DFSPH factor). The fluid part is pairwise antisymmetric: it conserves
 // momentum to round-off.
 #pragma once
 #include <span>

@@ -1,6 +1,6 @@
 // The fluid validation case that does not pass yet (issue 3 is open for it): the hydrostatic
-// column settles over about 5 s but not fully (pressure L2 error 1.8-2.1 % against 2 %, end speed
-// 2.3e-3 m/s against 1.4e-3 at 6 s). Its limits stay as stated in validation/cases/hydrostatic.cpp;
+// column passes its pressure, density, height and energy limits but still moves at 2.0e-3 m/s
+// at 6 s against the 1.4e-3 m/s limit (the density tolerance's floor, README "Status"). Its limits stay as stated in validation/cases/hydrostatic.cpp;
 // ctest runs it with `ctest -L known_failure`, scripts/test.sh leaves it out until it is fixed.
 #include <gtest/gtest.h>
 

@@ -22,7 +22,7 @@ TEST(RestingColumn, OneStepFromRestStaysBelowFreeFall) {
   // From rest, gravity alone gives every particle g dt; a solve that only counters compression can
   // add to that only the correction of the density error left by the last step (<= 0.01 % on
   // average, about 1e-3 m/s here). Anything faster than free fall is energy the solve put in.
-  // Measured: 1.9e-3 m/s with every particle warm-started, 0.026 m/s with the compressed-only rule.
+  // Measured: 1.2e-3 m/s with every particle warm-started, 0.034 m/s with the compressed-only rule.
   RecordProperty("max_speed_m_s", std::to_string(speed));
   EXPECT_LT(speed, simulation.settings().gravity_m_s2.norm() * dt);
 }
