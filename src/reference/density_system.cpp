@@ -1,7 +1,5 @@
 #include "reference/density_system.h"
 
-#include "core/errors.h"
-
 #include "sph/pressure_update.h"
 
 namespace gsph::reference {
@@ -9,8 +7,10 @@ namespace gsph::reference {
 namespace {
 using Triplet = Eigen::Triplet<double>;
 
-// Sum over i's neighbours of m_j gradW_ij plus the boundary's m_b gradW_ib: -G_ii = D_ii.
-Vec3 own_block(const ParticleSet& particles, const sph::StepPairs& pairs, std::size_t i) {
+// Sum over i's neighbours of m_j gradW_ij plus boundary_factor times the boundary's m_b gradW_ib:
+// D_ii with factor 1, -G_ii with pairs.boundary_pressure_factor (density_system.h).
+Vec3 own_block(const ParticleSet& particles, const sph::StepPairs& pairs, std::size_t i,
+               double boundary_factor) {
   const sph::NeighborList& fluid = pairs.neighbors.fluid;
   const sph::NeighborList& boundary = pairs.neighbors.boundary;
   Vec3 sum = Vec3::Zero();
@@ -18,21 +18,20 @@ Vec3 own_block(const ParticleSet& particles, const sph::StepPairs& pairs, std::s
     sum += particles.mass_kg[fluid.indices[k]] * pairs.kernels.fluid_grad_w[k].cast<double>();
   if (!boundary.offsets.empty())
     for (Index k = boundary.offsets[i]; k < boundary.offsets[i + 1]; ++k)
-      sum += pairs.boundary_mass_kg[boundary.indices[k]] * pairs.kernels.boundary_grad_w[k];
+      sum += (boundary_factor * pairs.boundary_mass_kg[boundary.indices[k]]) *
+             pairs.kernels.boundary_grad_w[k];
   return sum;
 }
 }  // namespace
 
 SparseMatrix assemble_pressure_acceleration(const ParticleSet& particles,
                                             const sph::StepPairs& pairs) {
-  GSPH_CHECK(pairs.boundary_pressure_factor == 1.0,
-             "the assembled system carries the boundary pressure term once (BoundaryPressure::own)");
   const std::size_t n = particles.size();
   const sph::NeighborList& fluid = pairs.neighbors.fluid;
   std::vector<Triplet> entries;
   entries.reserve(3 * (n + fluid.indices.size()));
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 own = own_block(particles, pairs, i);
+    const Vec3 own = own_block(particles, pairs, i, pairs.boundary_pressure_factor);
     for (int d = 0; d < 3; ++d) entries.emplace_back(3 * i + d, i, -own[d]);
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
       const Index j = fluid.indices[k];
@@ -51,7 +50,7 @@ SparseMatrix assemble_density_rate(const ParticleSet& particles, const sph::Step
   std::vector<Triplet> entries;
   entries.reserve(3 * (n + fluid.indices.size()));
   for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 own = own_block(particles, pairs, i);
+    const Vec3 own = own_block(particles, pairs, i, 1.0);
     for (int d = 0; d < 3; ++d) entries.emplace_back(i, 3 * i + d, own[d]);
     for (Index k = fluid.offsets[i]; k < fluid.offsets[i + 1]; ++k) {
       const Index j = fluid.indices[k];
@@ -74,6 +73,10 @@ bool has_uniform_masses(const ParticleSet& particles) {
   for (double m : particles.mass_kg)
     if (m != particles.mass_kg.front()) return false;
   return true;
+}
+
+bool is_symmetric_system(const ParticleSet& particles, const sph::StepPairs& pairs) {
+  return pairs.boundary_pressure_factor == 1.0 && has_uniform_masses(particles);
 }
 
 Vector predicted_density_error(const ParticleSet& particles, const sph::StepPairs& pairs,

@@ -36,6 +36,10 @@ using Vector = Eigen::VectorXd;
 //   A_ii = -|sum_j m_j gradW_ij + sum_b m_b gradW_ib|^2 - sum_j m_i m_j |gradW_ij|^2,
 // so for uniform masses the DFSPH factor (density_and_factor.h) is exactly factor_i = -1 / A_ii and
 // each DFSPH iteration q_i += omega e_i factor_i / dt^2 is a relaxed Jacobi step on A q = b.
+// With the mirrored wall pressure (BoundaryPressure::mirrored_hydrostatic) the boundary term of a_i
+// carries c = pairs.boundary_pressure_factor = 2 times q_i: G_ii = -(sum_j m_j gradW_ij +
+// c sum_b m_b gradW_ib), D is unchanged, so D != -G^T and A = D G is not symmetric (UMFPACK); its
+// diagonal and the factor then match with (F + B).(F + c B) in place of |F + B|^2.
 
 // G, [3n][n]: rows 3i..3i+2 are a_i. Entries in neighbour-list order (deterministic).
 SparseMatrix assemble_pressure_acceleration(const ParticleSet& particles,
@@ -49,6 +53,9 @@ SparseMatrix assemble_density_system(const ParticleSet& particles, const sph::St
 
 // True when every fluid particle has the same mass (then A = -G^T G is symmetric).
 bool has_uniform_masses(const ParticleSet& particles);
+
+// True when A = D G equals -G^T G (uniform masses, wall pressure term carried once): CHOLMOD's case.
+bool is_symmetric_system(const ParticleSet& particles, const sph::StepPairs& pairs);
 
 // Signed predicted density error e_i = rho_i + dt (D v)_i - rho0 for the current velocities, in
 // kg/m^3; b = -e / dt^2.

@@ -32,9 +32,9 @@ DensitySystem assemble_system(const ParticleSet& particles, const sph::StepPairs
   const Clock::time_point start = Clock::now();
   DensitySystem s;
   s.G = assemble_pressure_acceleration(particles, pairs);
-  s.uniform_masses = has_uniform_masses(particles);
-  // For uniform masses D = -G^T exactly (density_system.h), which saves assembling D.
-  if (s.uniform_masses)
+  s.symmetric = is_symmetric_system(particles, pairs);
+  // Then D = -G^T exactly (density_system.h), which saves assembling D.
+  if (s.symmetric)
     s.A = -SparseMatrix(s.G.transpose() * s.G);
   else
     s.A = assemble_density_rate(particles, pairs) * s.G;
@@ -44,15 +44,15 @@ DensitySystem assemble_system(const ParticleSet& particles, const sph::StepPairs
 }
 
 DirectFactorization default_factorization(const DensitySystem& system) {
-  return system.uniform_masses ? DirectFactorization::cholmod_llt : DirectFactorization::umfpack_lu;
+  return system.symmetric ? DirectFactorization::cholmod_llt : DirectFactorization::umfpack_lu;
 }
 
 DirectSolveResult solve_on_active_set(const DensitySystem& system, const Vector& b,
                                       const std::vector<char>& active,
                                       DirectFactorization factorization) {
   GSPH_CHECK(active.size() == static_cast<std::size_t>(system.A.rows()), "one flag per particle");
-  GSPH_CHECK(factorization != DirectFactorization::cholmod_llt || system.uniform_masses,
-             "CHOLMOD factors G^T G, which is -A only for uniform masses");
+  GSPH_CHECK(factorization != DirectFactorization::cholmod_llt || system.symmetric,
+             "CHOLMOD factors G^T G, which is -A only for a symmetric system (is_symmetric_system)");
   DirectSolveResult result;
   result.factorization = factorization;
   result.q = Vector::Zero(system.A.rows());

@@ -1,6 +1,6 @@
 // Direct sparse solve of the DFSPH density system A q = b (density_system.h) on an active set:
-// CHOLMOD's supernodal Cholesky on G_S^T G_S for uniform masses (A_SS = -G_S^T G_S is symmetric),
-// UMFPACK's LU on A_SS otherwise. Unknowns outside the set are fixed at q = 0, as the clamped
+// CHOLMOD's supernodal Cholesky on G_S^T G_S for uniform masses with the wall pressure term carried
+// once (A_SS = -G_S^T G_S is symmetric), UMFPACK's LU on A_SS otherwise. Unknowns outside the set are fixed at q = 0, as the clamped
 // particles of DFSPH's projected iteration are.
 #pragma once
 #include <vector>
@@ -30,19 +30,19 @@ struct DensitySystem {
   SparseMatrix G;   // [3n][n]
   SparseMatrix A;   // [n][n] = D G
   Vector diagonal;  // A_ii
-  bool uniform_masses = true;
+  bool symmetric = true;  // A = -G^T G (is_symmetric_system)
   double assembly_s = 0;
 };
 
 DensitySystem assemble_system(const ParticleSet& particles, const sph::StepPairs& pairs);
 
 // Solves A_SS q_S = b_S for S = {i : active[i]}; `active` has n entries. `factorization` chooses
-// the method; CHOLMOD requires uniform masses (it factors -A_SS = G_S^T G_S).
+// the method; CHOLMOD requires a symmetric system (it factors -A_SS = G_S^T G_S).
 DirectSolveResult solve_on_active_set(const DensitySystem& system, const Vector& b,
                                       const std::vector<char>& active,
                                       DirectFactorization factorization);
 
-// CHOLMOD for uniform masses, UMFPACK otherwise.
+// CHOLMOD for a symmetric system, UMFPACK otherwise.
 DirectFactorization default_factorization(const DensitySystem& system);
 
 }  // namespace gsph::reference

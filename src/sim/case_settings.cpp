@@ -59,13 +59,6 @@ CaseSettings read_case(const nlohmann::json& root, const std::string& file) {
       throw InputError(file, key, "static boxes only with boundary.model \"akinci2012\"",
                        "a static box with another model");
   }
-  // The direct reference assembles A = -G^T G with the boundary term once: the mirrored wall
-  // pressure (2 q_i) makes the operator unsymmetric (reference/density_system.h).
-  if (s.solver.pressure == PressureSolver::direct && s.boundary.model == BoundaryModel::akinci2012 &&
-      s.boundary.akinci2012.pressure == sph::BoundaryPressure::mirrored_hydrostatic)
-    throw InputError(file, "boundary.akinci2012.pressure",
-                     "\"own\" with solver.pressure \"direct\" (its matrix carries the wall term once)",
-                     "\"mirrored_hydrostatic\"");
   const sph::TimeStepSettings& t = s.time.step;
   if (t.min_dt_s > t.max_dt_s)
     throw InputError(file, "time.min_dt_s", "a value <= time.max_dt_s = " + std::to_string(t.max_dt_s),

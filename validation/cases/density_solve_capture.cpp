@@ -16,6 +16,7 @@ CapturedDensitySolve capture_density_solve(const sim::CaseSettings& settings, do
     captured.neighbors = c.pairs.neighbors;
     captured.kernels = c.pairs.kernels;
     captured.boundary_mass_kg.assign(c.pairs.boundary_mass_kg.begin(), c.pairs.boundary_mass_kg.end());
+    captured.boundary_pressure_factor = c.pairs.boundary_pressure_factor;
     captured.factor = c.factor;
     captured.dt_s = c.dt_s;
     captured.time_s = start_time;

@@ -20,8 +20,11 @@ struct CapturedDensitySolve {
   double dt_s = 0;
   double rest_density_kg_m3 = 0;
   double time_s = 0;  // simulated time at the start of the captured step
+  double boundary_pressure_factor = 1;  // StepPairs::boundary_pressure_factor of the case
 
-  sph::StepPairs pairs() const { return {neighbors, kernels, boundary_mass_kg}; }
+  sph::StepPairs pairs() const {
+    return {neighbors, kernels, boundary_mass_kg, boundary_pressure_factor};
+  }
 };
 
 // Runs the case until the first step that starts at or after `time_s` and captures that step's

@@ -17,11 +17,12 @@ namespace gsph::validation {
 
 namespace implicit_pressure_scenes {
 
-sim::CaseSettings jittered_block(bool with_boundary_particles) {
+sim::CaseSettings jittered_block(bool with_boundary_particles, sph::BoundaryPressure wall_pressure) {
   sim::CaseSettings s;
   s.fluid.particle_radius_m = 0.005;
   s.time.step.dt_s = 1e-3;
   s.boundary.model = with_boundary_particles ? sim::BoundaryModel::akinci2012 : sim::BoundaryModel::none;
+  s.boundary.akinci2012.pressure = wall_pressure;
   s.boundary.box_min_m = Vec3::Zero();
   s.boundary.box_max_m = Vec3::Constant(0.07);
   sim::FluidBlockSettings block;
@@ -96,7 +97,7 @@ OperatorCheck check_operator(const ParticleSet& fluid, const sph::StepPairs& pai
       if (A.coeff(i, i) != 0)
         c.factor_difference = std::max(c.factor_difference,
                                        std::abs(factor[i] + 1.0 / A.coeff(i, i)) / factor[i]);
-  if (reference::has_uniform_masses(fluid)) {
+  if (reference::is_symmetric_system(fluid, pairs)) {
     const reference::SparseMatrix G = reference::assemble_pressure_acceleration(fluid, pairs);
     const reference::SparseMatrix sum = A + reference::SparseMatrix(G.transpose() * G);
     c.symmetric_form_difference = Eigen::MatrixXd(sum).cwiseAbs().maxCoeff() / scale;
@@ -235,16 +236,25 @@ CaseResult run_implicit_pressure(const CaseOptions& options) {
   namespace scenes = implicit_pressure_scenes;
   // Operator identities: both sides add the same products in a different order, so they differ
   // by round-off: ~50 neighbours x 50 terms of each entry at eps each, far below 1e-12 (issue 7).
-  for (bool boundary : {false, true}) {
-    const CapturedDensitySolve c = capture_density_solve(scenes::jittered_block(boundary), 0);
-    const std::string key = boundary ? "jittered_akinci" : "jittered_free";
+  // The third block has the mirrored wall pressure (boundary term 2 q_i): A = D G unsymmetric.
+  using sph::BoundaryPressure;
+  const std::pair<bool, BoundaryPressure> blocks[] = {{false, BoundaryPressure::own},
+                                                      {true, BoundaryPressure::own},
+                                                      {true, BoundaryPressure::mirrored_hydrostatic}};
+  for (const auto& [boundary, wall_pressure] : blocks) {
+    const CapturedDensitySolve c =
+        capture_density_solve(scenes::jittered_block(boundary, wall_pressure), 0);
+    const bool mirrored = wall_pressure == BoundaryPressure::mirrored_hydrostatic;
+    const std::string key =
+        !boundary ? "jittered_free" : (mirrored ? "jittered_akinci_mirrored" : "jittered_akinci");
     const OperatorCheck check = check_operator(c.fluid, c.pairs(), c.factor);
     r.at_most(key + ".operator_vs_assembled", check.operator_difference, 1e-12,
               "issue 7, check 1: matrix-free A e_k vs assembled A, relative to max |A|");
     r.at_most(key + ".factor_vs_minus_inverse_diagonal", check.factor_difference, 1e-12,
               "issue 7, check 2: DFSPH factor vs -1 / A_ii, relative");
-    r.at_most(key + ".DG_vs_minus_GtG", check.symmetric_form_difference, 1e-12,
-              "uniform masses: D = -G^T, so D G = -G^T G up to round-off");
+    if (!mirrored)
+      r.at_most(key + ".DG_vs_minus_GtG", check.symmetric_form_difference, 1e-12,
+                "uniform masses: D = -G^T, so D G = -G^T G up to round-off");
     // Non-uniform masses (+-25 %, deterministic): A = D G is no longer symmetric, UMFPACK solves it.
     ParticleSet varied = c.fluid;
     for (std::size_t i = 0; i < varied.size(); ++i) varied.mass_kg[i] *= 1 + 0.25 * std::sin(1.7 * i);

@@ -13,7 +13,9 @@ CaseResult run_implicit_pressure(const CaseOptions& options);
 
 // The scenes of the case, shared with the tests.
 namespace implicit_pressure_scenes {
-sim::CaseSettings jittered_block(bool with_boundary_particles);  // 343 particles, r = 5 mm
+// 343 particles, r = 5 mm; wall_pressure: the Akinci wall term (boundary_akinci2012.h).
+sim::CaseSettings jittered_block(bool with_boundary_particles,
+                                 sph::BoundaryPressure wall_pressure = sph::BoundaryPressure::own);
 sim::CaseSettings hydrostatic_tank();                            // 1024 particles, settles 0.6 s
 sim::CaseSettings dam_break();                                   // 1000 particles, frame 0.15 s
 }  // namespace implicit_pressure_scenes

@@ -2,8 +2,6 @@
 // the DFSPH density solve replaced by the SuiteSparse solve with an active-set loop. Limits are
 // those of run_hydrostatic (validation/cases/hydrostatic.cpp), with their sources. Label
 // known_failure: the column does not come to rest with this solve either (see README, status).
-// The direct system carries the wall pressure term once (reference/density_system.h), so the case
-// runs with the published wall term (boundary.akinci2012.pressure = "own") here.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -14,8 +12,7 @@ namespace gsph::validation {
 namespace {
 
 TEST(HydrostaticDirect, PassesWithDirectPressureSolve) {
-  const HydrostaticMetrics m = measure_hydrostatic(
-      {"solver.pressure=direct", "boundary.akinci2012.pressure=own"}, "");
+  const HydrostaticMetrics m = measure_hydrostatic({"solver.pressure=direct"}, "");
   std::cout << "pressure_l2_error_percent " << m.pressure_l2_error_percent
             << "\nfinal_density_error_percent " << m.final_density_error_percent
             << "\nheight_change_percent " << m.height_change_percent

@@ -44,13 +44,6 @@ TEST(CaseSettings, UnknownKeyAndBadValuesAreInputErrors) {
       {"fluid_blocks", {{{"min_m", {0.5, 0.5, 0.5}}, {"max_m", {1.5, 0.9, 0.9}}}}}};
   EXPECT_NE(error_of(outside).find("fluid_blocks[0]"), std::string::npos);
   EXPECT_NE(error_of(nlohmann::json::array()).find("JSON object"), std::string::npos);
-  // The direct reference's matrix carries the wall pressure term once: the mirrored wall pressure
-  // with solver.pressure "direct" is refused, not solved with the wrong operator.
-  const nlohmann::json direct_mirrored = {
-      {"solver", {{"pressure", "direct"}}},
-      {"boundary",
-       {{"model", "akinci2012"}, {"akinci2012", {{"pressure", "mirrored_hydrostatic"}}}}}};
-  EXPECT_NE(error_of(direct_mirrored).find("boundary.akinci2012.pressure"), std::string::npos);
 }
 
 TEST(InitialState, BlockOfNSpacingsHoldsNParticlesPerAxisAtMassRho0Spacing3) {
