@@ -12,6 +12,7 @@
 #include "sph/density_and_factor.h"
 #include "sph/pair_kernels.h"
 #include "sph/pressure_update.h"
+#include "validation/sph/own_density_response.h"
 
 namespace gsph::sph {
 namespace {
@@ -133,15 +134,9 @@ TEST(MirroredWallPressure, FactorInvertsTheOwnParticleDensityResponse) {
   const double dt = 1e-3;
   // A corner, a floor particle, a wall-face particle, an interior one.
   for (std::size_t i : {index_of(0, 0, 0), index_of(4, 4, 0), index_of(0, 4, 4), index_of(4, 4, 4)}) {
-    std::vector<double> rate0(c.fluid.size()), rate1(c.fluid.size()), q(c.fluid.size(), 0.0);
-    compute_density_rate(c.fluid, pairs, rate0);
-    ParticleSet moved = c.fluid;
-    q[i] = 1.0;
-    apply_stiffness_to_velocities(moved, pairs, q, dt);
-    compute_density_rate(moved, pairs, rate1);
     // As DfsphFactor.InvertsTheOwnParticleDensityResponse: exact in exact arithmetic, 1e-9
     // relative covers the round-off of the sums.
-    EXPECT_NEAR((rate1[i] - rate0[i]) * c.factor[i] / -dt, 1.0, 1e-9) << i;
+    EXPECT_NEAR(own_density_response_times_factor(c.fluid, pairs, c.factor, i, dt), 1.0, 1e-9) << i;
   }
 }
 

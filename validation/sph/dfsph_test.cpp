@@ -10,6 +10,7 @@
 #include "sph/density_and_factor.h"
 #include "sph/pair_kernels.h"
 #include "sph/pressure_update.h"
+#include "validation/sph/own_density_response.h"
 
 namespace gsph::sph {
 namespace {
@@ -53,15 +54,8 @@ TEST(DfsphFactor, InvertsTheOwnParticleDensityResponse) {
   const StepPairs pairs{c.neighbors, c.pairs, c.boundary.mass_kg};
   const double dt = 1e-3;
   for (Index i : {0u, 7u, 100u, 215u}) {  // a floor corner, a floor particle, interior, top corner
-    std::vector<double> rate0(c.fluid.size()), rate1(c.fluid.size()), q(c.fluid.size(), 0.0);
-    compute_density_rate(c.fluid, pairs, rate0);
-    ParticleSet moved = c.fluid;
-    q[i] = 1.0;
-    apply_stiffness_to_velocities(moved, pairs, q, dt);
-    compute_density_rate(moved, pairs, rate1);
-    // Derivation (density_and_factor.h): a unit stiffness at i alone changes i's density rate by
-    // -dt / factor_i exactly (linear in v); 1e-9 relative covers round-off of the sums.
-    EXPECT_NEAR((rate1[i] - rate0[i]) * c.factor[i] / -dt, 1.0, 1e-9) << i;
+    // Exact in exact arithmetic (own_density_response.h); 1e-9 relative covers round-off of the sums.
+    EXPECT_NEAR(own_density_response_times_factor(c.fluid, pairs, c.factor, i, dt), 1.0, 1e-9) << i;
   }
 }
 
