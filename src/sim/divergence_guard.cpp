@@ -38,6 +38,19 @@ void check_stall(int& counter, const GuardSettings& settings, long step, const c
   throw DivergenceError(out.str());
 }
 
+void check_diverged_solve(const GuardSettings& settings, long step, const char* solve,
+                          const sph::SolveReport& report) {
+  if (!(report.final_error_percent > settings.max_final_error_percent) &&
+      std::isfinite(report.final_error_percent))
+    return;
+  std::ostringstream out;
+  out << "step " << step << ": the " << solve << " solve diverged: its error went from "
+      << report.initial_error_percent << " % to " << report.final_error_percent << " % in "
+      << report.iterations << " iterations (limit " << settings.max_final_error_percent
+      << " % of rho0)";
+  throw DivergenceError(out.str());
+}
+
 }  // namespace
 
 void check_divergence(GuardState& state, const GuardSettings& settings, long step,
@@ -60,6 +73,8 @@ void check_divergence(GuardState& state, const GuardSettings& settings, long ste
         stop(step, particles, i, "left the container far behind, at position", x);
     }
   }
+  check_diverged_solve(settings, step, "density", density);
+  check_diverged_solve(settings, step, "divergence", divergence);
   check_stall(state.stalled_density_steps, settings, step, "density", density, density_limits);
   check_stall(state.stalled_divergence_steps, settings, step, "divergence", divergence,
               divergence_limits);

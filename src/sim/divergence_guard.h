@@ -1,6 +1,8 @@
 // Stops a run that has left the physically meaningful regime: a NaN or infinity in a position or
-// velocity, a particle far outside the container, or a pressure solve stuck at its iteration limit
-// with an error far above tolerance for several steps. It throws gsph::DivergenceError naming the
+// velocity, a particle far outside the container, a pressure solve stuck at its iteration limit
+// with an error far above tolerance for several steps, or a solve whose error ends above any fluid
+// state (a diverging iteration: the box clamp would otherwise pile the particles silently into the
+// container's faces and the run would go on at rest). It throws gsph::DivergenceError naming the
 // step, the particle and the value (exit code 3); files written so far stay valid.
 #pragma once
 #include "core/particle_set.h"
@@ -14,6 +16,10 @@ struct GuardSettings {
   // (the 100x); the run stops after this many consecutive stalled steps.
   double stall_factor = 100;
   int max_stalled_steps = 5;
+  // A solve whose final average error exceeds this many percent of rho0 stops the run at once:
+  // 100 % means particles predicted at twice the rest density (or a density rate that doubles it
+  // within a step), which no converging solve leaves.
+  double max_final_error_percent = 100;
   // "Far outside": farther than this many container diagonals beyond the container (if any).
   double escape_distance_in_box_diagonals = 1.0;
 };
@@ -22,6 +28,8 @@ template <class V>
 void visit_fields(V& v, GuardSettings& s) {
   v.number("stall_factor", s.stall_factor, Range::open_closed(1, 1e12), "x tolerance");
   v.integer("max_stalled_steps", s.max_stalled_steps, Range::closed(1, 1e9), "steps");
+  v.number("max_final_error_percent", s.max_final_error_percent, Range::positive(),
+           "percent of rho0");
   v.number("escape_distance_in_box_diagonals", s.escape_distance_in_box_diagonals,
            Range::positive(), "container diagonals");
 }

@@ -28,6 +28,9 @@ enum class BoundaryVolume { boundary_neighbors, full_lattice };
 // against 1,913 Pa hydrostatic). mirrored_hydrostatic: -m_b (p_i + p_b) / rho_i^2 gradW_ib with
 // p_b = p_i + rho_i g.(x_b - x_i) (Adami, Hu & Adams 2012, Eq. 27 for a static wall), the
 // pressure a fluid lattice continued into the wall would have (sph/boundary_hydrostatic.h).
+// Its pressure system is not symmetric, and the Jacobi iteration is not bound to converge: at
+// h = 6r the first density solve of the hydrostatic column diverges (error x1.7 per iteration;
+// the divergence guard stops the run); at h = 4r it converges.
 enum class BoundaryPressure { own, mirrored_hydrostatic };
 
 struct AkinciBoundarySettings {

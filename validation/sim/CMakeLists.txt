@@ -3,6 +3,7 @@ gsph_add_test(sim_test
   LIBS gsph_sim)
 gsph_add_test(sim_dfsph_test
   SOURCES determinism_test.cpp case_settings_test.cpp run_directory_test.cpp
+          divergence_guard_test.cpp
   LIBS gsph_sim gsph_cases)
 gsph_add_test(sim_validation_test LABEL validation
   SOURCES fluid_cases_test.cpp resting_column_test.cpp
