@@ -35,9 +35,9 @@ sim::CaseSettings jittered_block(bool with_boundary_particles, sph::BoundaryPres
 }
 
 sim::CaseSettings hydrostatic_tank() {
-  // cases/hydrostatic.json at a smaller footprint (0.08 x 0.08 x 0.16 m, 1024 particles), same
-  // viscosity for damping; 0.6 s lets the column settle (the first pressure wave has crossed
-  // the column many times: c ~ sqrt(g H) at least).
+  // A column like cases/hydrostatic.json at a smaller footprint (0.08 x 0.08 x 0.16 m, 1024
+  // particles) with the published walls and nu = 1e-4; 0.6 s lets the column settle (the first
+  // pressure wave has crossed the column many times: c ~ sqrt(g H) at least).
   sim::CaseSettings s;
   s.fluid.particle_radius_m = 0.005;
   s.fluid.kinematic_viscosity_m2_s = 1e-4;

@@ -1,7 +1,9 @@
 // Issue 7: the hydrostatic case (cases/hydrostatic.json) passes with solver.pressure = "direct",
 // the DFSPH density solve replaced by the SuiteSparse solve with an active-set loop. Limits are
 // those of run_hydrostatic (validation/cases/hydrostatic.cpp), with their sources. Label
-// known_failure: the column does not come to rest with this solve either (see README, status).
+// known_failure: on the earlier 6 s case (nu = 1e-3) the column did not come to rest with this
+// solve either (2.8e-3 m/s, README "Status"); the 12 s case needs 12,000 direct solves (about
+// 1.5 h on two threads) and this test has not been run on it yet.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -20,8 +22,8 @@ TEST(HydrostaticDirect, PassesWithDirectPressureSolve) {
             << "\nfinal_max_speed_m_s " << m.final_max_speed_m_s << " (limit " << m.speed_limit_m_s
             << ")\n";
   EXPECT_LE(m.pressure_l2_error_percent, 2.0);  // issue 3: relative L2 <= 2 %
-  // The case's iterative tolerance (0.01 %): the direct solve reaches round-off, far below.
-  EXPECT_LE(m.final_density_error_percent, 0.01);
+  // The case's iterative tolerance (0.005 %): the direct solve reaches round-off, far below.
+  EXPECT_LE(m.final_density_error_percent, 0.005);
   EXPECT_LE(m.height_change_percent, 1.0);          // issue 3: volume change <= 1 %
   EXPECT_LE(m.late_to_early_kinetic_energy, 1.0);   // issue 3: kinetic energy decays
   EXPECT_LE(m.final_max_speed_m_s, m.speed_limit_m_s);  // issue 3: <= 1e-3 sqrt(|g| H)

@@ -8,6 +8,3 @@ gsph_add_test(sim_dfsph_test
 gsph_add_test(sim_validation_test LABEL validation
   SOURCES fluid_cases_test.cpp resting_column_test.cpp
   LIBS gsph_sim gsph_cases)
-gsph_add_test(sim_known_failures_test LABEL known_failure TIMEOUT 3600
-  SOURCES fluid_known_failures_test.cpp
-  LIBS gsph_sim gsph_cases)

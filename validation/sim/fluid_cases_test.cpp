@@ -1,13 +1,13 @@
-// The fluid validation cases of issue 3 that pass (free fall, momentum, solver convergence at step
-// 120, the Martin & Moyce dam break; hydrostatic is in fluid_known_failures_test.cpp): each runs
-// its case and judges every metric against the limit table in validation/cases/<case>.cpp, where
-// each limit states its source.
+// The fluid validation cases of issue 3 (free fall, momentum, solver convergence at step 120, the
+// Martin & Moyce dam break, the hydrostatic column): each runs its case and judges every metric
+// against the limit table in validation/cases/<case>.cpp, where each limit states its source.
 #include <gtest/gtest.h>
 
 #include "validation/cases/convergence.h"
 #include "validation/cases/dam_break.h"
 #include "validation/cases/expect_case.h"
 #include "validation/cases/free_fall.h"
+#include "validation/cases/hydrostatic.h"
 #include "validation/cases/momentum.h"
 
 namespace gsph::validation {
@@ -17,6 +17,7 @@ TEST(FluidCases, FreeFall) { expect_all_metrics_pass(run_free_fall({build_report
 TEST(FluidCases, Momentum) { expect_all_metrics_pass(run_momentum({build_report_dir()})); }
 TEST(FluidCases, ConvergenceAtStep120) { expect_all_metrics_pass(run_convergence({build_report_dir()})); }
 TEST(FluidCases, DamBreakMartinMoyce) { expect_all_metrics_pass(run_dam_break({build_report_dir()})); }
+TEST(FluidCases, Hydrostatic) { expect_all_metrics_pass(run_hydrostatic({build_report_dir()})); }
 
 }  // namespace
 }  // namespace gsph::validation
