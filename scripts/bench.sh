@@ -76,9 +76,11 @@ for case_arg in "${cases[@]}"; do
     [ -n "$case_end_time" ] && set_args+=(--set "time.end_time_s=$case_end_time")
     /usr/bin/time -v -o "$dir.time" "$gsph" run "$case_file" -o "$dir" --quiet "${set_args[@]}" \
       > "$dir.log" 2>&1 || { echo "bench.sh: $name run $k failed (see $dir.log)" >&2; exit 1; }
-    /usr/bin/python3 - "$name" "$k" "$dir" "$load" "$case_file" >> "$records" <<'EOF'
+    # The build that ran, as the binary states it in its archive: "0.1.0 (git ..., x86-64-v3)".
+    build=$("$gsph" info "$dir/run.h5" | sed -n 's/^  version *//p')
+    /usr/bin/python3 - "$name" "$k" "$dir" "$load" "$case_file" "$build" >> "$records" <<'EOF'
 import csv, json, re, sys
-name, k, run_dir, load, case_file = sys.argv[1:]
+name, k, run_dir, load, case_file, build = sys.argv[1:]
 summary = json.load(open(f"{run_dir}/summary.json"))
 rows = list(csv.DictReader(open(f"{run_dir}/stats.csv")))
 time_v = open(f"{run_dir}.time").read()
@@ -89,7 +91,7 @@ for part in elapsed.split(":"):
     seconds = 60 * seconds + float(part)
 steps = len(rows)
 print(json.dumps({
-    "case": name, "case_file": case_file, "run": int(k), "load_before": load,
+    "case": name, "case_file": case_file, "run": int(k), "load_before": load, "build": build,
     "particles": summary["fluid_particles"], "boundary_particles": summary["boundary_particles"],
     # The steps' own time: the sum of the stage times (the run's wall_time_s also holds the first
     # frame's output, which is large at 1M particles and few steps).
@@ -132,14 +134,17 @@ if [ -z "$report_only" ]; then
   fi
 fi
 
-# The instruction set the build targets (cmake/instruction_set.cmake), from its version string.
-instruction_set=$(sed -n 's/.*(git [^,]*, \(.*\))";/\1/p' "$build_dir/generated/core/version.h" 2>/dev/null)
 /usr/bin/python3 - "$records" "${end_time:-per case, see the simulated s column}" "$(nproc)" "${overrides[*]:-}" \
   "${OMP_NUM_THREADS:-default (one per core)}, OMP_WAIT_POLICY=$OMP_WAIT_POLICY" "$render_json" \
-  "${instruction_set:-unknown}" > "$report" <<'EOF'
-import json, os, statistics, sys
+  > "$report" <<'EOF'
+import json, os, re, statistics, sys
 records = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
-end_time, cores, overrides, threads, render_json, instruction_set = sys.argv[2:8]
+end_time, cores, overrides, threads, render_json = sys.argv[2:7]
+# The instruction set (cmake/instruction_set.cmake) of the binaries that ran, from their version
+# strings "0.1.0 (git ..., ISA)"; records of older runs carry none.
+isas = sorted({m.group(1) for r in records
+               for m in [re.search(r", ([^,()]+)\)$", r.get("build", ""))] if m})
+instruction_set = " / ".join(isas) or "unknown"
 by_case = {}
 for r in records:
     by_case.setdefault(r["case"], []).append(r)
