@@ -40,9 +40,8 @@ void check_stall(int& counter, const GuardSettings& settings, long step, const c
 
 void check_diverged_solve(const GuardSettings& settings, long step, const char* solve,
                           const sph::SolveReport& report) {
-  if (!(report.final_error_percent > settings.max_final_error_percent) &&
-      std::isfinite(report.final_error_percent))
-    return;
+  const double error = report.final_error_percent;
+  if (std::isfinite(error) && error <= settings.max_final_error_percent) return;
   std::ostringstream out;
   out << "step " << step << ": the " << solve << " solve diverged: its error went from "
       << report.initial_error_percent << " % to " << report.final_error_percent << " % in "

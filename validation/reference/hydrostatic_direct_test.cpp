@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "validation/cases/case_files.h"
 #include "validation/cases/hydrostatic.h"
 
 namespace gsph::validation {
@@ -21,8 +22,9 @@ TEST(HydrostaticDirect, PassesWithDirectPressureSolve) {
             << "\nfinal_max_speed_m_s " << m.final_max_speed_m_s << " (limit " << m.speed_limit_m_s
             << ")\n";
   EXPECT_LE(m.pressure_l2_error_percent, 2.0);  // issue 3: relative L2 <= 2 %
-  // The case's iterative tolerance (0.005 %): the direct solve reaches round-off, far below.
-  EXPECT_LE(m.final_density_error_percent, 0.005);
+  // The case's iterative tolerance: the direct solve reaches round-off, far below.
+  EXPECT_LE(m.final_density_error_percent,
+            load_shipped_case("hydrostatic").solver.density.max_density_error_percent);
   EXPECT_LE(m.height_change_percent, 1.0);          // issue 3: volume change <= 1 %
   EXPECT_LE(m.late_to_early_kinetic_energy, 1.0);   // issue 3: kinetic energy decays
   EXPECT_LE(m.final_max_speed_m_s, m.speed_limit_m_s);  // issue 3: <= 1e-3 sqrt(|g| H)
