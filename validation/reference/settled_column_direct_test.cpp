@@ -1,0 +1,84 @@
+// Issue 7: exact pressures keep a settled hydrostatic column at rest, and move it as the iterative
+// DFSPH solve does. The column (cases/hydrostatic.json) settles with the iterative solve; from the
+// same state the run then continues twice, once per solver, particle by particle compared.
+// From the initial lattice the two solves take different chaotic paths through the column's
+// rearrangement (hydrostatic_direct_test, README "Status"); this test is the comparison that
+// chaos does not blur.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "sim/simulation.h"
+#include "validation/cases/case_files.h"
+
+namespace gsph::validation {
+namespace {
+
+// The column is calm from about 10 s (the case's description); the comparison then runs 0.25 s.
+constexpr double kSettle_s = 10.0;
+constexpr int kComparedSteps = 250;
+
+// Largest |v_i - v'_i| over particles matched by id.
+double largest_velocity_difference(const ParticleSet& a, const ParticleSet& b) {
+  std::vector<Vec3> by_id(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) by_id[a.id[i]] = a.velocity_m_s[i];
+  double largest = 0;
+  for (std::size_t i = 0; i < b.size(); ++i)
+    largest = std::max(largest, (b.velocity_m_s[i] - by_id[b.id[i]]).norm());
+  return largest;
+}
+
+TEST(SettledColumnDirect, ExactPressuresKeepTheColumnAtRestAndTrackTheIterativeSolve) {
+  const sim::CaseSettings iterative_case = load_shipped_case("hydrostatic");
+  const sim::CaseSettings direct_case = load_shipped_case("hydrostatic", {"solver.pressure=direct"});
+  sim::Simulation iterative(iterative_case);
+  while (iterative.time_s() < kSettle_s * (1 - 1e-12)) iterative.step();
+  sim::Simulation direct(direct_case);
+  direct.restore_state(iterative.save_state());
+
+  const double g = iterative_case.gravity_m_s2.norm();
+  const auto& block = iterative_case.fluid_blocks.at(0);
+  // Issue 3's rest criterion for this column: 1e-3 sqrt(|g| H).
+  const double speed_limit = 1e-3 * std::sqrt(g * (block.max_m.z() - block.min_m.z()));
+  // The iterative solve stops at an average compression eta (the case's tolerance); the velocity
+  // change that removes a compression eta rho0 over one step is about eta (2r) / dt (BK17 Eq. 9
+  // with |sum gradW| ~ rho0 / (2r)): the two runs may differ by that, not by more.
+  const double eta = iterative_case.solver.density.max_density_error_percent / 100;
+  const double dt = iterative_case.time.step.max_dt_s;  // the step at rest (CFL clamp)
+  const double velocity_tolerance = eta * 2 * iterative_case.fluid.particle_radius_m / dt;
+
+  // The first direct step removes at once the compression the iterative solve leaves below its
+  // average tolerance, a kick that viscosity damps on the particle scale in (2r)^2 / nu (10 steps
+  // here); the column must be back at rest after five such times.
+  const double viscous_time_s =
+      std::pow(2 * iterative_case.fluid.particle_radius_m, 2) / iterative_case.fluid.kinematic_viscosity_m2_s;
+  const int kick_steps = static_cast<int>(std::ceil(5 * viscous_time_s / dt));
+
+  double kick_speed = 0, settled_speed = 0, largest_density_error = 0;
+  for (int k = 0; k < kComparedSteps; ++k) {
+    const sim::StepStats& a = iterative.step();
+    const sim::StepStats& b = direct.step();
+    ASSERT_DOUBLE_EQ(a.time_s, b.time_s);
+    double& speed = k < kick_steps ? kick_speed : settled_speed;
+    speed = std::max(speed, b.max_speed_m_s);
+    largest_density_error = std::max(largest_density_error, b.density.final_error_percent);
+  }
+  const double difference = largest_velocity_difference(iterative.fluid(), direct.fluid());
+  std::cout << "settled at " << kSettle_s << " s, then " << kComparedSteps << " steps\n"
+            << "direct: largest speed in the first " << kick_steps << " steps " << kick_speed
+            << " m/s, after them " << settled_speed << " m/s (limit " << speed_limit << ")\n"
+            << "largest velocity difference at the end " << difference << " m/s (tolerance "
+            << velocity_tolerance << "), iterative largest speed "
+            << iterative.last_step().max_speed_m_s << " m/s, direct "
+            << direct.last_step().max_speed_m_s << " m/s\n"
+            << "largest direct density error " << largest_density_error << " %\n";
+  EXPECT_LE(settled_speed, speed_limit);
+  EXPECT_LE(difference, velocity_tolerance);
+  // Round-off: the direct solve leaves rho* = rho0 to about 1e-16 rho0 per neighbour term.
+  EXPECT_LE(largest_density_error, 1e-10);
+}
+
+}  // namespace
+}  // namespace gsph::validation
