@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git      # toolchain
   libeigen3-dev                             # linear algebra
   libsuitesparse-dev                        # CHOLMOD / UMFPACK for the implicit-pressure reference
-  libopenblas0-openmp                       # BLAS for their dense fronts: 1.5x faster direct steps than the reference BLAS
+  libopenblas0-serial                       # BLAS for their dense fronts (serial: runs identical for any thread count)
   libhdf5-dev                               # run archive
   paraview-dev python3-paraview             # VTK (bundled with ParaView) + pvpython for output tests
   libgtest-dev libgmock-dev                 # tests
