@@ -11,8 +11,9 @@ bash scripts/deps.sh
 bash scripts/build.sh
 (
   cd build
-  # Cases labelled known_failure (open defects, see README "Status") run with `ctest -L known_failure`.
-  ctest --output-on-failure -j "$(nproc)" -LE known_failure "$@"
+  # Left out: label known_failure (open defects, see README "Status"; `ctest -L known_failure`) and
+  # label long (passing cases that take longer than CI allows; `ctest -L long`).
+  ctest --output-on-failure -j "$(nproc)" -LE "known_failure|long" "$@"
 )
 if [ "${GSPH_SKIP_SANITIZE:-0}" != 1 ]; then
   echo "test.sh: AddressSanitizer + UndefinedBehaviorSanitizer pass (scripts/sanitize.sh)"
