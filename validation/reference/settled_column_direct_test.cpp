@@ -76,7 +76,9 @@ TEST(SettledColumnDirect, ExactPressuresKeepTheColumnAtRestAndTrackTheIterativeS
             << "largest direct density error " << largest_density_error << " %\n";
   EXPECT_LE(settled_speed, speed_limit);
   EXPECT_LE(difference, velocity_tolerance);
-  // Round-off: the direct solve leaves rho* = rho0 to about 1e-16 rho0 per neighbour term.
+  // Round-off: the direct solve leaves rho* = rho0 to about 1e-16 rho0 per neighbour term. This row
+  // is the one a wrong pressure fails: direct pressures scaled by 0.98 (tried) left 1.6e-4 % here
+  // and changed the velocity difference by 6e-8 m/s, since each next step corrects the error.
   EXPECT_LE(largest_density_error, 1e-10);
 }
 
