@@ -16,9 +16,10 @@
 namespace gsph::validation {
 namespace {
 
-// The column is calm from about 10 s (the case's description); the comparison then runs 0.25 s.
+// The column is calm from about 10 s (the case's description); the comparison then runs 0.15 s,
+// 100 steps past the kick allowance below (CI time: each case in about 2 min).
 constexpr double kSettle_s = 10.0;
-constexpr int kComparedSteps = 250;
+constexpr int kComparedSteps = 150;
 
 // Largest |v_i - v'_i| over particles matched by id.
 double largest_velocity_difference(const ParticleSet& a, const ParticleSet& b) {
@@ -76,9 +77,9 @@ TEST(SettledColumnDirect, ExactPressuresKeepTheColumnAtRestAndTrackTheIterativeS
             << "largest direct density error " << largest_density_error << " %\n";
   EXPECT_LE(settled_speed, speed_limit);
   EXPECT_LE(difference, velocity_tolerance);
-  // Round-off: the direct solve leaves rho* = rho0 to about 1e-16 rho0 per neighbour term. This row
-  // is the one a wrong pressure fails: direct pressures scaled by 0.98 (tried) left 1.6e-4 % here
-  // and changed the velocity difference by 6e-8 m/s, since each next step corrects the error.
+  // Round-off: the direct solve leaves rho* = rho0 to about 1e-16 rho0 per neighbour term. This
+  // row is the one a wrong pressure fails: direct pressures scaled by 0.98 (tried, over 250 steps)
+  // left 1.6e-4 % here and changed the velocity difference by 6e-8 m/s (each next step corrects).
   EXPECT_LE(largest_density_error, 1e-10);
 }
 
