@@ -100,6 +100,11 @@ struct L2 {
 
 }  // namespace
 
+double hydrostatic_speed_limit_m_s(const sim::CaseSettings& settings) {
+  const sim::FluidBlockSettings& block = settings.fluid_blocks.at(0);
+  return 1e-3 * std::sqrt(settings.gravity_m_s2.norm() * (block.max_m.z() - block.min_m.z()));
+}
+
 HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides,
                                        const std::string& plot_csv_path) {
   const sim::CaseSettings settings = load_shipped_case("hydrostatic", overrides);
@@ -108,7 +113,6 @@ HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides
   const double rho0 = settings.fluid.rest_density_kg_m3;
   const double r = settings.fluid.particle_radius_m;
   const double h = sim::support_radius_m(settings.fluid);
-  const double initial_height = settings.fluid_blocks.at(0).max_m.z() - settings.fluid_blocks.at(0).min_m.z();
   const double end = settings.time.end_time_s;
   const sph::Kernel kernel(settings.fluid.kernel, h);
   const Vec3 lo = settings.boundary.box_min_m, hi = settings.boundary.box_max_m;
@@ -177,7 +181,7 @@ HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides
   }
   m.late_to_early_kinetic_energy = early > 0 ? late / early : 0;
   m.final_max_speed_m_s = simulation.last_step().max_speed_m_s;
-  m.speed_limit_m_s = 1e-3 * std::sqrt(g * initial_height);
+  m.speed_limit_m_s = hydrostatic_speed_limit_m_s(settings);
   if (!plot_csv_path.empty()) io::write_file_atomically(plot_csv_path, csv);
   return m;
 }

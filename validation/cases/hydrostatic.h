@@ -4,6 +4,7 @@
 #pragma once
 #include <string>
 
+#include "sim/case_settings.h"
 #include "validation/cases/case_result.h"
 
 namespace gsph::validation {
@@ -21,6 +22,9 @@ struct HydrostaticMetrics {
   double top_layer_height_m = 0;  // mean height of the top layer + r
   int interior_particles = 0;
 };
+
+// Issue 3's rest criterion for the case's column: 1e-3 sqrt(|g| H0), H0 the fluid block's height.
+double hydrostatic_speed_limit_m_s(const sim::CaseSettings& settings);
 
 // `overrides` are --set assignments applied to cases/hydrostatic.json (e.g. another boundary).
 HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides,

@@ -12,6 +12,7 @@
 
 #include "sim/simulation.h"
 #include "validation/cases/case_files.h"
+#include "validation/cases/hydrostatic.h"
 
 namespace gsph::validation {
 namespace {
@@ -39,10 +40,7 @@ TEST(SettledColumnDirect, ExactPressuresKeepTheColumnAtRestAndTrackTheIterativeS
   sim::Simulation direct(direct_case);
   direct.restore_state(iterative.save_state());
 
-  const double g = iterative_case.gravity_m_s2.norm();
-  const auto& block = iterative_case.fluid_blocks.at(0);
-  // Issue 3's rest criterion for this column: 1e-3 sqrt(|g| H).
-  const double speed_limit = 1e-3 * std::sqrt(g * (block.max_m.z() - block.min_m.z()));
+  const double speed_limit = hydrostatic_speed_limit_m_s(iterative_case);
   // The iterative solve stops at an average compression eta (the case's tolerance); the velocity
   // change that removes a compression eta rho0 over one step is about eta (2r) / dt (BK17 Eq. 9
   // with |sum gradW| ~ rho0 / (2r)): the two runs may differ by that, not by more.
