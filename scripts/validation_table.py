@@ -27,6 +27,13 @@ def limit_text(metric):
     return "%s %.4g" % (metric.get("comparison", "<="), metric["limit"])
 
 
+def verdict_text(metric):
+    """A check shows yes / **no**; a reported number (passed: null) shows a dash, never a pass."""
+    if metric.get("passed") is None:
+        return "—"
+    return "yes" if metric["passed"] else "**no**"
+
+
 def main(path, markdown_dir):
     shown_figures = set()
     lines = ["# Validation report", "",
@@ -44,7 +51,7 @@ def main(path, markdown_dir):
                 value = m["value"]
                 shown = ("%.6g" % value) if isinstance(value, (int, float)) else str(value)
                 lines.append("| %s | %s | %s | %s | %s |" % (
-                    m["name"], shown, limit_text(m), "yes" if m["passed"] else "**no**",
+                    m["name"], shown, limit_text(m), verdict_text(m),
                     m["source"].replace("|", "\\|")))
             lines.append("")
             for figure in CASE_FIGURES.get(case["case"], []):

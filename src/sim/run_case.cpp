@@ -12,6 +12,7 @@
 #include "io/hdf5_file.h"
 #include "sim/run_checkpoint.h"
 #include "sim/run_directory.h"
+#include "sph/time_step.h"
 
 namespace gsph::sim {
 
@@ -37,19 +38,49 @@ nlohmann::json make_summary(const Simulation& simulation, const RunRecord& recor
   s["wall_time_s"] = wall_s;
   double density_iterations = 0, divergence_iterations = 0, max_density_error = 0;
   double max_divergence_error = 0, max_cfl = 0;
+  double mean_after = 0, worst_mean_after = 0, peak_after = -1e300, worst_divergence_after = 0;
+  double stretch_limited = 0;
+  long steps_over_cfl = 0, first_over_cfl = 0;
+  const TimeSettings& time = simulation.settings().time;
+  const double cfl_bound = sph::cfl_bound(time.step);
   for (const StepStats& st : record.steps) {
     density_iterations += st.density.iterations;
     divergence_iterations += st.divergence.iterations;
     max_density_error = std::max(max_density_error, st.density.final_error_percent);
     max_divergence_error = std::max(max_divergence_error, st.divergence.final_error_percent);
     max_cfl = std::max(max_cfl, st.cfl_number);
+    mean_after += st.after_step.mean_compression_percent;
+    worst_mean_after = std::max(worst_mean_after, st.after_step.mean_compression_percent);
+    peak_after = std::max(peak_after, st.after_step.max_compression_percent);
+    worst_divergence_after = std::max(worst_divergence_after, st.after_step.mean_divergence_percent);
+    stretch_limited += static_cast<double>(st.stretch_limited);
+    if (st.cfl_number > cfl_bound) {
+      if (steps_over_cfl++ == 0) first_over_cfl = st.step;
+    }
   }
   const double n = std::max<double>(1.0, static_cast<double>(record.steps.size()));
   s["mean_density_iterations"] = density_iterations / n;
   s["mean_divergence_iterations"] = divergence_iterations / n;
+  // The solves' own figures: predicted errors at their exit (BK17 Eq. 8), not the state's.
   s["max_final_density_error_percent"] = max_density_error;
   s["max_final_divergence_error_percent"] = max_divergence_error;
+  // Measured on the state each step left (sph/state_errors.h).
+  s["after_step"] = {{"mean_density_error_percent", mean_after / n},
+                     {"max_density_error_percent", worst_mean_after},
+                     {"max_particle_compression_percent", record.steps.empty() ? 0.0 : peak_after},
+                     {"max_divergence_error_percent", worst_divergence_after}};
   s["max_cfl_number"] = max_cfl;
+  s["cfl"] = {{"bound", cfl_bound},
+              {"fixed_step", time.step.mode == sph::TimeStepMode::fixed},
+              {"steps_over_bound", steps_over_cfl},
+              {"first_step_over_bound", first_over_cfl},
+              {"flagged", time.step.mode == sph::TimeStepMode::fixed && steps_over_cfl > 0}};
+  const double gaussians = static_cast<double>(simulation.fluid().size());
+  s["stretch_limit"] = {
+      {"mean_gaussians_changed_per_step", stretch_limited / n},
+      {"mean_fraction_changed_per_step", gaussians > 0 ? stretch_limited / n / gaussians : 0.0},
+      {"last_step_gaussians_changed",
+       record.steps.empty() ? 0L : record.steps.back().stretch_limited}};
   s["particle_steps_per_s"] =
       wall_s > 0 ? static_cast<double>(simulation.fluid().size()) * simulation.step_count() / wall_s : 0;
   // Wall seconds per stage of the steps this process took (a resumed run counts its own part).
@@ -132,6 +163,7 @@ RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective
   // A frame is due when the time passes the next multiple of the frame interval (half a step of
   // slack against round-off in the accumulated time).
   double& next_frame_time = loop.next_frame_time_s;
+  bool cfl_warned = false;  // one warning per run
   try {
     while (simulation.time_s() < end * (1 - 1e-12)) {
       StepStats stats = simulation.step();
@@ -141,6 +173,16 @@ RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective
       stats.divergence.history_percent.clear();
       stats.density.history_percent.clear();
       record.steps.push_back(stats);
+      if (settings.time.step.mode == sph::TimeStepMode::fixed && !cfl_warned &&
+          stats.cfl_number > sph::cfl_bound(settings.time.step)) {
+        cfl_warned = true;
+        std::fprintf(stderr,
+                     "warning: step %ld: CFL number %.3g exceeds %.3g with the fixed step dt = %g s "
+                     "(max speed %.3g m/s); time.mode = \"cfl\" keeps to it (flagged in "
+                     "summary.json \"cfl\")\n",
+                     stats.step, stats.cfl_number, sph::cfl_bound(settings.time.step), stats.dt_s,
+                     stats.max_speed_m_s);
+      }
       bool frame_due;
       if (out.frame_interval_steps > 0) {
         frame_due = stats.step % out.frame_interval_steps == 0;

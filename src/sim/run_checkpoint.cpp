@@ -11,7 +11,9 @@ const std::vector<std::string> kStatsColumns = {
     "step", "time_s", "dt_s", "divergence_iterations", "divergence_error_percent",
     "divergence_converged", "density_iterations", "density_error_percent", "density_converged",
     "max_speed_m_s", "cfl_number", "divergence_initial_error_percent",
-    "density_initial_error_percent"};
+    "density_initial_error_percent", "density_error_after_step_percent",
+    "max_density_error_after_step_percent", "divergence_error_after_step_percent",
+    "stretch_limited_gaussians"};
 }  // namespace
 
 io::Checkpoint make_checkpoint(const Simulation& simulation, const RunLoopState& loop) {
@@ -55,7 +57,9 @@ io::Table stats_table(const std::vector<StepStats>& steps) {
                       s.divergence.converged ? 1.0 : 0.0, static_cast<double>(s.density.iterations),
                       s.density.final_error_percent, s.density.converged ? 1.0 : 0.0,
                       s.max_speed_m_s, s.cfl_number, s.divergence.initial_error_percent,
-                      s.density.initial_error_percent});
+                      s.density.initial_error_percent, s.after_step.mean_compression_percent,
+                      s.after_step.max_compression_percent, s.after_step.mean_divergence_percent,
+                      static_cast<double>(s.stretch_limited)});
   return t;
 }
 
@@ -78,6 +82,10 @@ std::vector<StepStats> steps_from_table(const io::Table& table, const std::strin
     s.cfl_number = r[10];
     s.divergence.initial_error_percent = r[11];
     s.density.initial_error_percent = r[12];
+    s.after_step.mean_compression_percent = r[13];
+    s.after_step.max_compression_percent = r[14];
+    s.after_step.mean_divergence_percent = r[15];
+    s.stretch_limited = std::lround(r[16]);
     steps.push_back(s);
   }
   return steps;

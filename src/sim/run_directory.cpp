@@ -5,6 +5,7 @@
 
 #include "core/errors.h"
 #include "io/atomic_file.h"
+#include "sim/run_checkpoint.h"
 
 namespace gsph::sim {
 
@@ -17,16 +18,19 @@ void open_run_directory(const std::string& run_dir, const nlohmann::json& effect
 }
 
 std::string stats_csv(const RunRecord& record) {
-  std::string out =
-      "step,time_s,dt_s,divergence_iterations,divergence_error_percent,density_iterations,"
-      "density_error_percent,max_speed_m_s,cfl_number\n";
-  char line[512];
-  for (const StepStats& s : record.steps) {
-    std::snprintf(line, sizeof line, "%ld,%.17g,%.17g,%d,%.9g,%d,%.9g,%.9g,%.9g\n", s.step,
-                  s.time_s, s.dt_s, s.divergence.iterations, s.divergence.final_error_percent,
-                  s.density.iterations, s.density.final_error_percent, s.max_speed_m_s,
-                  s.cfl_number);
-    out += line;
+  const io::Table table = stats_table(record.steps);  // one column list for the CSV and the archive
+  std::string out;
+  for (std::size_t c = 0; c < table.columns.size(); ++c)
+    out += (c ? "," : "") + table.columns[c];
+  out += '\n';
+  char cell[40];
+  for (const std::vector<double>& row : table.rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      // time_s and dt_s in full precision (they accumulate); the rest to 9 digits.
+      std::snprintf(cell, sizeof cell, c == 1 || c == 2 ? "%s%.17g" : "%s%.9g", c ? "," : "", row[c]);
+      out += cell;
+    }
+    out += '\n';
   }
   return out;
 }

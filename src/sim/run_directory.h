@@ -1,4 +1,4 @@
-// The run directory of design.md: case.json (the effective case), stats.csv (one row per step),
+// The run directory (docs/design.md#run-directory): case.json (the effective case), stats.csv (one row per step),
 // residual_history.csv (per-iteration errors of the recorded steps) and summary.json. Every file is
 // rewritten atomically, so a run stopped at any moment leaves complete files of what was done.
 #pragma once
@@ -12,8 +12,8 @@ namespace gsph::sim {
 // Creates the directory (and parents) and writes case.json; InputError if that is not possible.
 void open_run_directory(const std::string& run_dir, const nlohmann::json& effective_case);
 
-// stats.csv header: step,time_s,dt_s,divergence_iterations,divergence_error_percent,
-// density_iterations,density_error_percent,max_speed_m_s,cfl_number
+// stats.csv: the columns of the archive's /stats table (sim/run_checkpoint.cpp), one row per step;
+// the solves' predicted errors and the errors measured on the state each step left.
 std::string stats_csv(const RunRecord& record);
 // residual_history.csv: step,solve,iteration,error_percent (iteration 1 = after the first).
 std::string residual_history_csv(const RunRecord& record);

@@ -13,6 +13,7 @@
 #include "sph/density_and_factor.h"
 #include "sph/density_solve.h"
 #include "sph/forces.h"
+#include "sph/state_errors.h"
 #include "sph/time_step.h"
 
 namespace gsph::sim {
@@ -113,6 +114,7 @@ const StepStats& Simulation::step() {
                                            settings_.solver.divergence, scratch_);
   clock.lap(stage_times_.divergence_solve_s);
   sph::pressure_of_step(fluid_);
+  stats.after_step = sph::measure_state_errors(fluid_, step_pairs(), dt, rho0);
 
   ++step_;
   time_s_ += dt;
@@ -132,7 +134,7 @@ const StepStats& Simulation::step() {
                    {settings_.solver.divergence.max_iterations,
                     settings_.solver.divergence.max_divergence_error_percent});
   clock.lap(stage_times_.other_s);
-  const PostStepContext context{fluid_, neighbors_, pairs_, kernel_, dt, step_, time_s_};
+  const PostStepContext context{fluid_, neighbors_, pairs_, kernel_, dt, step_, time_s_, last_};
   for (const PostStepHook& hook : post_step_hooks) hook(context);
   clock.lap(stage_times_.post_step_hooks_s);
   return last_;

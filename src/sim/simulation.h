@@ -30,6 +30,7 @@ struct PostStepContext {
   double dt_s;
   long step;      // the step just finished (1 for the first)
   double time_s;  // simulated time after the step
+  StepStats& stats;  // the step's row: a hook adds what it counts (e.g. stretch-limited Gaussians)
 };
 
 using PostStepHook = std::function<void(const PostStepContext&)>;

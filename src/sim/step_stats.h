@@ -1,6 +1,10 @@
-// One row of stats.csv: what one DFSPH step did (both solves, speed, CFL number).
+// One row of stats.csv: what one DFSPH step did (both solves, speed, CFL number) and the density
+// error of the state it left, measured on that state (docs/validation.md#the-state-a-step-leaves).
 #pragma once
+#include <cstddef>
+
 #include "sph/solve_report.h"
+#include "sph/state_errors.h"
 
 namespace gsph::sim {
 
@@ -9,9 +13,11 @@ struct StepStats {
   double time_s = 0;    // simulated time at the end of the step
   double dt_s = 0;
   sph::SolveReport divergence;  // at the end of the step, new positions (BK17 Algorithm 1)
-  sph::SolveReport density;
+  sph::SolveReport density;     // its errors are predictions: rho* = rho + dt Drho/Dt (BK17 Eq. 8)
+  sph::StateErrors after_step;  // measured on the final positions and velocities
   double max_speed_m_s = 0;     // after the step
   double cfl_number = 0;        // max_speed * dt / (2r)
+  long stretch_limited = 0;     // Gaussians whose covariance the stretch limit changed this step
 };
 
 }  // namespace gsph::sim

@@ -13,6 +13,7 @@ add_library(gsph_sph
   forces.cpp
   advect.cpp
   time_step.cpp
+  state_errors.cpp
 )
 target_link_libraries(gsph_sph PUBLIC gsph_core)
 # Every rounding of the search's squared distance fixed, so both of its loops decide alike at any

@@ -14,7 +14,7 @@ double choose_time_step(const TimeStepSettings& settings, const ParticleSet& par
     max_speed2 = std::max(
         max_speed2, (particles.velocity_m_s[i] + previous_dt_s * accel_m_s2[i]).squaredNorm());
   if (max_speed2 == 0) return settings.max_dt_s;
-  const double dt = settings.cfl_factor * 0.4 * (2 * particle_radius_m) / std::sqrt(max_speed2);
+  const double dt = cfl_bound(settings) * (2 * particle_radius_m) / std::sqrt(max_speed2);
   return std::clamp(dt, settings.min_dt_s, settings.max_dt_s);
 }
 
@@ -27,5 +27,7 @@ double max_speed_m_s(const ParticleSet& particles) {
 double cfl_number(double max_speed_m_s, double dt_s, double particle_radius_m) {
   return max_speed_m_s * dt_s / (2 * particle_radius_m);
 }
+
+double cfl_bound(const TimeStepSettings& settings) { return settings.cfl_factor * 0.4; }
 
 }  // namespace gsph::sph

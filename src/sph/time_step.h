@@ -37,5 +37,7 @@ double choose_time_step(const TimeStepSettings& settings, const ParticleSet& par
 // max_i |v_i| and the CFL number v_max dt / (2r) (the fraction of a particle spacing per step).
 double max_speed_m_s(const ParticleSet& particles);
 double cfl_number(double max_speed_m_s, double dt_s, double particle_radius_m);
+// The CFL number the CFL mode keeps to (cfl_factor * 0.4); a fixed step above it is flagged.
+double cfl_bound(const TimeStepSettings& settings);
 
 }  // namespace gsph::sph

@@ -30,3 +30,5 @@ target_compile_definitions(gsph_cases PRIVATE GSPH_SCENES_DIR="${GSPH_SOURCE_DIR
 # The shipped case files (cases/*.json) that the fluid validation cases run.
 target_compile_definitions(gsph_cases PRIVATE GSPH_CASES_DIR="${GSPH_SOURCE_DIR}/cases"
                            GSPH_VALIDATION_DATA_DIR="${GSPH_SOURCE_DIR}/validation/data")
+
+gsph_add_test(case_result_test SOURCES case_result_test.cpp LIBS gsph_cases)

@@ -18,4 +18,18 @@ double kinetic_energy_j(const ParticleSet& particles) {
   return sum;
 }
 
+sim::CaseSettings with_default_configuration(sim::CaseSettings geometry) {
+  const sim::CaseSettings configuration = load_shipped_case("default");
+  const double resolution_m = geometry.fluid.particle_radius_m;
+  geometry.fluid = configuration.fluid;
+  geometry.fluid.particle_radius_m = resolution_m;
+  geometry.time.step = configuration.time.step;
+  geometry.solver = configuration.solver;
+  geometry.boundary.model = configuration.boundary.model;
+  geometry.boundary.aabb = configuration.boundary.aabb;
+  geometry.boundary.akinci2012 = configuration.boundary.akinci2012;
+  geometry.guard = configuration.guard;
+  return geometry;
+}
+
 }  // namespace gsph::validation

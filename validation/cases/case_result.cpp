@@ -10,7 +10,7 @@
 namespace gsph::validation {
 
 bool Metric::passed() const {
-  if (report_only) return std::isfinite(value);
+  if (report_only) return false;
   switch (comparison) {
     case Comparison::at_most: return value <= limit;
     case Comparison::at_least: return value >= limit;
@@ -20,9 +20,13 @@ bool Metric::passed() const {
 }
 
 bool CaseResult::passed() const {
-  for (const Metric& m : metrics)
+  bool any_check = false;
+  for (const Metric& m : metrics) {
+    if (!m.is_check()) continue;
     if (!m.passed()) return false;
-  return !metrics.empty();
+    any_check = true;
+  }
+  return any_check;
 }
 
 void CaseResult::at_most(std::string metric, double value, double limit, std::string source) {
@@ -64,7 +68,7 @@ std::string to_json_line(const CaseResult& result) {
                           {"value", number_or_string(m.value)},
                           {"comparison", comparison_name(m)},
                           {"limit", m.report_only ? nlohmann::json(nullptr) : number_or_string(m.limit)},
-                          {"passed", m.passed()},
+                          {"passed", m.is_check() ? nlohmann::json(m.passed()) : nlohmann::json(nullptr)},
                           {"source", m.source}};
     if (m.comparison == Comparison::near && !m.report_only) row["target"] = m.target;
     metrics.push_back(row);
@@ -88,7 +92,7 @@ std::string to_text(const CaseResult& result) {
       limit << std::setprecision(4) << m.limit;
       out << std::setw(26) << limit.str();
     }
-    out << ' ' << (m.passed() ? "pass" : "FAIL") << "  " << m.source << '\n';
+    out << ' ' << (m.is_check() ? (m.passed() ? "pass" : "FAIL") : "—   ") << "  " << m.source << '\n';
   }
   for (const std::string& note : result.notes) out << "  note: " << note << '\n';
   return out.str();
@@ -105,7 +109,7 @@ void write_metrics_csv(const CaseResult& result, const std::string& path) {
     out << result.name << ',' << m.name << ',' << m.value << ',' << comparison_name(m) << ','
         << (m.report_only ? std::string() : std::to_string(m.limit)) << ','
         << (m.comparison == Comparison::near ? std::to_string(m.target) : std::string()) << ','
-        << (m.passed() ? "true" : "false") << ",\"" << source << "\"\n";
+        << (m.is_check() ? (m.passed() ? "true" : "false") : "") << ",\"" << source << "\"\n";
   }
   io::write_file_atomically(path, out.str());
 }

@@ -16,8 +16,10 @@ struct Metric {
   double target = 0;  // only for Comparison::near
   Comparison comparison = Comparison::at_most;
   std::string source;  // where the limit comes from
-  bool report_only = false;  // measured and printed, never judged (e.g. a reported drift)
+  bool report_only = false;  // a reported number: no limit, never a pass (docs/validation.md)
 
+  bool is_check() const { return !report_only; }
+  // Only for checks: value within the limit (a NaN fails).
   bool passed() const;
 };
 
@@ -26,6 +28,7 @@ struct CaseResult {
   std::vector<Metric> metrics;
   std::vector<std::string> notes;  // extra report lines (e.g. files written)
 
+  // Every check passed (reported rows do not count) and there is at least one check.
   bool passed() const;
   void at_most(std::string metric, double value, double limit, std::string source);
   void at_least(std::string metric, double value, double limit, std::string source);
@@ -47,7 +50,8 @@ struct CaseEntry {
 // Every registered case, in report order.
 const std::vector<CaseEntry>& all_cases();
 
-// One JSON object on one line: {"case", "passed", "metrics": [{"name","value","limit","passed","source"}]}.
+// One JSON object on one line: {"case", "passed", "metrics": [{"name","value","limit","passed","source"}]};
+// a reported row has "limit": null and "passed": null.
 std::string to_json_line(const CaseResult& result);
 // Human-readable table: "metric  measured  limit  pass  source" per line.
 std::string to_text(const CaseResult& result);

@@ -1,6 +1,7 @@
 #include "validation/cases/convergence.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -12,16 +13,35 @@ namespace gsph::validation {
 
 namespace {
 
-double max_after_first(const std::vector<double>& history) {
-  double worst = 0;
-  for (std::size_t k = 1; k < history.size(); ++k) worst = std::max(worst, history[k]);
-  return worst;
+// The reference implementation's iteration cap (SPlisHSPlasH maxIterations = 100); the case file
+// allows 1000, so a solve that needs more than 100 is not stopped by the cap it is judged against.
+constexpr int kReferenceIterationCap = 100;
+
+// Largest e_k / e_{k-1} over the iterations, e_0 the error the solve starts from.
+double worst_iteration_ratio(const sph::SolveReport& report) {
+  double worst = 0, previous = report.initial_error_percent;
+  for (double e : report.history_percent) {
+    worst = std::max(worst, previous > 0 ? e / previous : (e > 0 ? 1e300 : 0.0));
+    previous = e;
+  }
+  return report.history_percent.empty() ? 1e300 : worst;
 }
 
-bool monotone(const std::vector<double>& history) {
-  for (std::size_t k = 1; k < history.size(); ++k)
-    if (history[k] > history[k - 1]) return false;
-  return true;
+// (e_N / e_0)^(1/N): the mean factor by which one iteration lowers the error.
+double mean_contraction(const sph::SolveReport& report) {
+  if (report.history_percent.empty() || report.initial_error_percent <= 0) return 1e300;
+  return std::pow(report.history_percent.back() / report.initial_error_percent,
+                  1.0 / static_cast<double>(report.history_percent.size()));
+}
+
+void append_history(std::string& csv, const char* solve, const sph::SolveReport& report) {
+  char line[96];
+  std::snprintf(line, sizeof line, "%s,0,%.9g\n", solve, report.initial_error_percent);
+  csv += line;
+  for (std::size_t k = 0; k < report.history_percent.size(); ++k) {
+    std::snprintf(line, sizeof line, "%s,%zu,%.9g\n", solve, k + 1, report.history_percent[k]);
+    csv += line;
+  }
 }
 
 }  // namespace
@@ -29,18 +49,25 @@ bool monotone(const std::vector<double>& history) {
 ConvergenceMetrics measure_convergence(long step) {
   const sim::CaseSettings settings = load_shipped_case("convergence");
   sim::Simulation simulation(settings);
+  while (simulation.step_count() < step - 1) simulation.step();
   ConvergenceMetrics m;
   m.divergence_tolerance_percent = settings.solver.divergence.max_divergence_error_percent;
   m.density_tolerance_percent = settings.solver.density.max_density_error_percent;
-  while (simulation.step_count() < step) {
-    const sim::StepStats& stats = simulation.step();
-    if (stats.step == step) {
-      m.divergence_history_percent = stats.divergence.history_percent;
-      m.density_history_percent = stats.density.history_percent;
-      m.divergence_initial_percent = stats.divergence.initial_error_percent;
-      m.density_initial_percent = stats.density.initial_error_percent;
-    }
-  }
+  const sim::SimulationState before = simulation.save_state();
+  // The case's own step (warm-started), for the record.
+  const sim::StepStats& warm = simulation.step();
+  m.divergence_warm_initial_percent = warm.divergence.initial_error_percent;
+  m.density_warm_initial_percent = warm.density.initial_error_percent;
+  // The same step from the same state with both warm starts off: the solves start from zero
+  // pressure (BK17 Algorithm 2 and 3 without Sec. 4.3's warm start).
+  sim::CaseSettings cold_settings = settings;
+  cold_settings.solver.divergence.warm_start_factor = 0;
+  cold_settings.solver.density.warm_start_factor = 0;
+  sim::Simulation cold(cold_settings, ParticleSet{});
+  cold.restore_state(before);
+  const sim::StepStats& stats = cold.step();
+  m.divergence = stats.divergence;
+  m.density = stats.density;
   return m;
 }
 
@@ -49,40 +76,33 @@ CaseResult run_convergence(const CaseOptions& options) {
   r.name = "convergence";
   const long step = 120;  // the paper's Fig. 4 frame (one frame per step at dt = 1e-3 s)
   const ConvergenceMetrics m = measure_convergence(step);
-  for (const auto& [name, history, tolerance] :
-       {std::tuple{"divergence", m.divergence_history_percent, m.divergence_tolerance_percent},
-        std::tuple{"density", m.density_history_percent, m.density_tolerance_percent}}) {
+  for (const auto& [name, report, tolerance, warm_initial] :
+       {std::tuple{"divergence", m.divergence, m.divergence_tolerance_percent,
+                   m.divergence_warm_initial_percent},
+        std::tuple{"density", m.density, m.density_tolerance_percent, m.density_warm_initial_percent}}) {
     const std::string k = std::string(name) + ".";
-    r.at_least(k + "iterations", static_cast<double>(history.size()), 1,
-               "the solve ran at step 120 (min_iterations >= 1)");
-    const double final_error = history.empty() ? 1e300 : history.back();
-    r.at_most(k + "final_error_percent", final_error, tolerance,
-              "issue 3 / paper Fig. 4: ends below the tolerance (0.01 %)");
-    r.at_most(k + "max_error_after_first_over_first",
-              history.empty() ? 1e300 : max_after_first(history) / std::max(history.front(), 1e-300),
-              1.0, "issue 3: no iteration's error exceeds the first one's");
-    r.report(k + "monotone", monotone(history) ? 1.0 : 0.0, "1 if every iteration lowered the error");
-    r.report(k + "first_error_percent", history.empty() ? 0 : history.front(), "after iteration 1");
+    const std::string cite = " (docs/validation.md#convergence)";
+    r.at_least(k + "initial_error_percent", report.initial_error_percent, tolerance,
+               "the cold-started solve has work to do: starts above the tolerance" + cite);
+    r.at_most(k + "worst_error_ratio_per_iteration", worst_iteration_ratio(report), 1.0,
+              "paper Fig. 4: the error falls in every iteration; catches a wrong factor, "
+              "sign or over-relaxation" + cite);
+    r.at_most(k + "iterations", static_cast<double>(report.iterations), kReferenceIterationCap,
+              "reaches the tolerance within SPlisHSPlasH's cap of 100 (the case allows 1000)" + cite);
+    r.report(k + "final_error_percent", report.history_percent.empty() ? report.initial_error_percent
+                                                                       : report.history_percent.back(),
+             "after the last iteration");
+    r.report(k + "mean_contraction_per_iteration", mean_contraction(report), "(e_N / e_0)^(1/N)");
+    r.report(k + "warm_started_initial_error_percent", warm_initial,
+             "the case's own step 120, with the warm start");
   }
   if (!options.report_dir.empty()) {
-    // Iteration 0: the error the solve starts from (after the warm start).
-    std::string csv = "solve,iteration,error_percent\n";
-    char line[96];
-    std::snprintf(line, sizeof line, "divergence,0,%.9g\n", m.divergence_initial_percent);
-    csv += line;
-    for (std::size_t k = 0; k < m.divergence_history_percent.size(); ++k) {
-      std::snprintf(line, sizeof line, "divergence,%zu,%.9g\n", k + 1, m.divergence_history_percent[k]);
-      csv += line;
-    }
-    std::snprintf(line, sizeof line, "density,0,%.9g\n", m.density_initial_percent);
-    csv += line;
-    for (std::size_t k = 0; k < m.density_history_percent.size(); ++k) {
-      std::snprintf(line, sizeof line, "density,%zu,%.9g\n", k + 1, m.density_history_percent[k]);
-      csv += line;
-    }
+    std::string csv = "solve,iteration,error_percent\n";  // iteration 0: the error it starts from
+    append_history(csv, "divergence", m.divergence);
+    append_history(csv, "density", m.density);
     const std::string path = options.report_dir + "/convergence_step120.csv";
     io::write_file_atomically(path, csv);
-    r.notes.push_back("per-iteration history: " + path);
+    r.notes.push_back("per-iteration history (cold start): " + path);
   }
   return r;
 }

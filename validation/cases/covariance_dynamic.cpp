@@ -1,6 +1,7 @@
 #include "validation/cases/covariance_dynamic.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "gaussian/covariance_update.h"
@@ -51,9 +52,22 @@ CaseResult run_covariance_dynamic(const CaseOptions& options) {
   }
   const std::vector<Mat3> initial = simulation.fluid().covariance_m2;
   std::size_t singular[3] = {0, 0, 0};
+  // log(det Sigma_N / det Sigma_0) each integrator must give, summed from the gradients alone:
+  // det(B Sigma B^T) = det(B)^2 det(Sigma) with B its step matrix.
+  std::vector<double> expected_log_det[3];
+  for (auto& e : expected_log_det) e.assign(n, 0.0);
   simulation.post_step_hooks.push_back([&](const sim::PostStepContext& context) {
     const gaussian::VelocityGradients g = gaussian::compute_velocity_gradients(
         context.fluid, context.neighbors.fluid, context.kernel, {});
+    const double dt = context.dt_s;
+    for (std::size_t i = 0; i < n; ++i) {
+      const Mat3& L = g.gradient_1_s[i];
+      const Mat3 I = Mat3::Identity();
+      expected_log_det[0][i] -= 2 * std::log(std::abs((I - dt * L).determinant()));  // (I - dt L)^-1
+      expected_log_det[1][i] += 2 * dt * L.trace();  // det exp(dt L) = exp(dt tr L)
+      expected_log_det[2][i] += 2 * std::log(std::abs((I + 0.5 * dt * L).determinant() /
+                                                      (I - 0.5 * dt * L).determinant()));
+    }
     for (int k = 0; k < 3; ++k) {
       gaussian::CovarianceSettings settings;
       settings.integrator = integrators[k];
@@ -65,16 +79,24 @@ CaseResult run_covariance_dynamic(const CaseOptions& options) {
   r.report("steps", static_cast<double>(simulation.step_count()), "CFL steps to t = 0.5 s");
   std::vector<double> ratios[3];
   for (int k = 0; k < 3; ++k) {
-    double min_eigenvalue_ratio = 1e300;
+    double min_eigenvalue_ratio = 1e300, worst_log_det_error = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const Mat3& s = copies[k].covariance_m2[i];
       ratios[k].push_back(s.determinant() / initial[i].determinant());
+      worst_log_det_error = std::max(
+          worst_log_det_error, std::abs(std::log(ratios[k].back()) - expected_log_det[k][i]));
       const double lambda_min = Eigen::SelfAdjointEigenSolver<Mat3>(s).eigenvalues().minCoeff();
       min_eigenvalue_ratio = std::min(min_eigenvalue_ratio, lambda_min / initial[i].trace());
     }
     const std::string key = names[k];
-    r.at_least(key + ".min_eigenvalue_over_trace_sigma0", min_eigenvalue_ratio, 1e-300,
-               "issue 4: every integrator keeps Sigma positive definite");
+    // Round-off: about 1e-15 per step in each log det over the run's ~300 steps; 1e-9 leaves room
+    // for the ill-conditioned Sigma of stretched Gaussians (docs/validation.md#covariance_dynamic).
+    r.at_most(key + ".max_log_det_error", worst_log_det_error, 1e-9,
+              "det Sigma_N / det Sigma_0 = prod det(B_k)^2 of the integrator's step matrix B_k, "
+              "summed from the gradients alone; catches a wrong sign or factor of dt, or B applied "
+              "on one side (docs/validation.md#covariance_dynamic)");
+    r.report(key + ".min_eigenvalue_over_trace_sigma0", min_eigenvalue_ratio,
+             "smallest eigenvalue of Sigma over tr Sigma0 (positive by construction: B Sigma B^T)");
     r.report(key + ".singular_steps", static_cast<double>(singular[k]), "(I - dt L) singular: kept Sigma");
     for (auto [label, q] : {std::pair{"min", 0.0}, std::pair{"p05", 0.05}, std::pair{"median", 0.5},
                             std::pair{"p95", 0.95}, std::pair{"max", 1.0}})

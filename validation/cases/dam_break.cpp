@@ -68,7 +68,8 @@ double interpolate(const std::vector<double>& t, const std::vector<double>& y, d
 
 }  // namespace
 
-DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_prefix) {
+DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_prefix,
+                                  bool default_configuration) {
   const double a = column_width_m;
   const double r = a / (2.0 * particles_across);
   const double slab = slab_layers * 2 * r;
@@ -78,7 +79,8 @@ DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_p
   std::vector<std::string> overrides = {"fluid.particle_radius_m=" + std::to_string(r), buffer};
   std::snprintf(buffer, sizeof buffer, "boundary.box_max_m=[%.17g,%.17g,%.17g]", 6 * a, slab, 2.5 * a);
   overrides.push_back(buffer);
-  const sim::CaseSettings settings = load_shipped_case("dam_break", overrides);
+  sim::CaseSettings settings = load_shipped_case("dam_break", overrides);
+  if (default_configuration) settings = with_default_configuration(settings);
   sim::Simulation simulation(settings);
   const double g = settings.gravity_m_s2.norm();
   DamBreakSeries series;
@@ -111,7 +113,7 @@ DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_p
   std::vector<double> difference, experiment;
   for (std::size_t k = 0; k < front_table.x.size(); ++k) {
     const double mark = front_table.y[k];
-    if (mark < 2.0 || mark > 4.11 + 1e-9) continue;  // the issue's range of marks
+    if (mark < 2.0 || mark > 4.11 + 1e-9) continue;  // marks of the collapse phase (docs/validation.md#dam_break)
     const double t_sim = first_crossing(T, Z, mark);
     difference.push_back(std::isfinite(t_sim) ? t_sim - front_table.x[k] : 1e3);
     experiment.push_back(front_table.x[k]);
@@ -153,26 +155,40 @@ DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_p
   return m;
 }
 
-CaseResult run_dam_break(const CaseOptions& options) {
+namespace {
+
+CaseResult dam_break_result(const std::string& name, bool default_configuration,
+                            const CaseOptions& options) {
   CaseResult r;
-  r.name = "dam_break";
+  r.name = name;
+  const std::string cite = " (docs/validation.md#dam_break; data: validation/data/martin_moyce_1952.md)";
   for (int across : {20, 30}) {
-    const std::string prefix =
-        options.report_dir.empty() ? "" : options.report_dir + "/dam_break_n" + std::to_string(across);
-    const DamBreakMetrics m = measure_dam_break(across, prefix);
+    const std::string prefix = options.report_dir.empty()
+                                   ? ""
+                                   : options.report_dir + "/" + name + "_n" + std::to_string(across);
+    const DamBreakMetrics m = measure_dam_break(across, prefix, default_configuration);
     const std::string k = "n" + std::to_string(across) + ".";
     r.at_most(k + "rms_relative_T_error_no_shift", m.rms_relative_T_error, 0.10,
-              "issue 3: RMS relative error in T <= 10 % over marks 2 <= Z <= 4.11 "
-              "(data: validation/data/martin_moyce_1952.md)");
+              "RMS relative error in T <= 10 % over marks 2 <= Z <= 4.11" + cite);
     r.report(k + "best_time_shift_T", m.best_shift_T,
              "shift minimising the RMS (the gate opening delays the experiment)");
     r.report(k + "rms_relative_T_error_best_shift", m.rms_relative_T_error_shifted,
              "with the best shift");
     r.at_most(k + "rms_H_error", m.rms_H_error, 0.05,
-              "issue 3: residual column height RMS error <= 0.05 for tau <= 3.44");
+              "residual column height RMS error <= 0.05 for tau <= 3.44" + cite);
     if (!prefix.empty()) r.notes.push_back("series: " + prefix + "_front.csv, " + prefix + "_height.csv");
   }
   return r;
+}
+
+}  // namespace
+
+CaseResult run_dam_break(const CaseOptions& options) {
+  return dam_break_result("dam_break", false, options);
+}
+
+CaseResult run_dam_break_default_configuration(const CaseOptions& options) {
+  return dam_break_result("dam_break_default_configuration", true, options);
 }
 
 }  // namespace gsph::validation

@@ -24,8 +24,12 @@ struct DamBreakMetrics {
 
 // Runs the case with a/(2r) = particles_across and writes <prefix>_front.csv (T,Z) and
 // <prefix>_height.csv (tau,H) if prefix is not empty.
-DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_prefix);
+// default_configuration: cases/default.json's boundary model, viscosity, time step and solver
+// at this resolution (with_default_configuration).
+DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_prefix,
+                                  bool default_configuration = false);
 
 CaseResult run_dam_break(const CaseOptions& options);
+CaseResult run_dam_break_default_configuration(const CaseOptions& options);
 
 }  // namespace gsph::validation

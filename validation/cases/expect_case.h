@@ -1,8 +1,9 @@
 // GoogleTest glue: run a validation case, print its table, write its CSV into the build tree and
-// fail the test for every metric that is over its limit.
+// fail the test for every check that is over its limit (reported rows have no limit to pass).
 #pragma once
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 
@@ -18,10 +19,13 @@ inline std::string build_report_dir() {
 
 inline void expect_all_metrics_pass(const CaseResult& result) {
   std::cout << to_text(result);
-  ASSERT_FALSE(result.metrics.empty()) << result.name << " produced no metrics";
+  const bool has_check = std::any_of(result.metrics.begin(), result.metrics.end(),
+                                     [](const Metric& m) { return m.is_check(); });
+  ASSERT_TRUE(has_check) << result.name << " produced no check";
   for (const Metric& m : result.metrics)
-    EXPECT_TRUE(m.passed()) << result.name << ": " << m.name << " = " << m.value
-                            << " violates its limit " << m.limit << " (" << m.source << ")";
+    if (m.is_check())
+      EXPECT_TRUE(m.passed()) << result.name << ": " << m.name << " = " << m.value
+                              << " violates its limit " << m.limit << " (" << m.source << ")";
 }
 
 }  // namespace gsph::validation

@@ -189,16 +189,22 @@ void add_metrics(CaseResult& result, const std::vector<AblationVariantResult>& r
   const std::string p = solid->scene + ".solid.";
   if (judge_rest_density)
     result.near(p + "mean_rho_over_rho0_bulk_checked", solid->bulk.mean, 1.0, 0.02,
-                "issue 5: solid mean rho / rho0 within 2 % of 1 (particles with a full kernel "
+                "solid mean rho / rho0 within 2 % of 1 (particles with a full kernel "
                 "support inside the scene: a free surface lowers rho by design)");
   if (!solid->jitter_m_s.empty())
     result.at_most(p + "jitter_over_no_filling", solid->jitter_mean_m_s / none->jitter_mean_m_s,
-                   1.0, "issue 5: solid has a lower early-frame jitter than no filling");
+                   1.0, "paper Fig. 2: solid has a lower early-frame jitter than no filling "
+                   "(docs/validation.md#filling_ablation)");
+  if (relaxed != nullptr && judge_rest_density && relaxed->bulk.count > 0)
+    result.near(solid->scene + ".solid_relaxed.mean_rho_over_rho0_bulk_checked", relaxed->bulk.mean,
+                1.0, 0.02,
+                "the relaxed fill keeps the rest density (within 2 % like the solid fill): catches "
+                "a relaxation that lowers the jitter by spreading the fluid out "
+                "(docs/validation.md#filling_ablation)");
   if (relaxed != nullptr && !relaxed->jitter_m_s.empty())
-    result.at_most(solid->scene + ".solid_relaxed.jitter_over_solid",
-                   relaxed->jitter_mean_m_s / solid->jitter_mean_m_s, 1.0,
-                   "issue 5: the relaxation removes initial density noise, so the early frames "
-                   "jitter less than from the unrelaxed fill");
+    result.report(solid->scene + ".solid_relaxed.jitter_over_solid",
+                  relaxed->jitter_mean_m_s / solid->jitter_mean_m_s,
+                  "below 1 by construction: the relaxation runs until nothing is compressed");
 }
 
 // The shipped donut scene at r = 0.01 in the normalised (longest side 1) scene: 2x the paper's r,

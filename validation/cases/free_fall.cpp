@@ -60,23 +60,26 @@ CaseResult run_free_fall(const CaseOptions&) {
   const double spacing = 2 * settings.fluid.particle_radius_m;
   const FreeFallMetrics lattice = measure_free_fall(0.0);
   r.at_most("lattice.discrete_trajectory_error", lattice.discrete_trajectory_error, 1e-9,
-            "issue 3: internal forces cancel pairwise; 1e-9 relative");
+            "internal forces cancel pairwise; 1e-9 relative (docs/validation.md#free_fall)");
   // x_N - (x0 + v0 t + g t^2/2) = g dt t / 2 exactly for symplectic Euler: ratio 1 (first order).
   r.near("lattice.first_order_deviation_over_g_dt_t_half", lattice.first_order_ratio, 1.0, 1e-6,
          "derivation: symplectic Euler's x_N - x(t) = g dt t / 2; 1e-6 for round-off");
   // On the exact lattice every density is below rho0 (lattice sum 1 - 2.8e-5, kernel_moments) and
-  // all velocities are equal, so both solves see zero error and apply nothing: the relative motion is
-  // round-off of the uniform velocity only, ~1e-16 |v| per step over 200 steps.
+  // all velocities are equal, so a Galilean-invariant solver sees zero error and applies nothing:
+  // the relative motion is round-off of the uniform velocity only, ~1e-16 |v| per step over 200
+  // steps. A density rate, viscosity or boundary term that reads a particle's absolute velocity
+  // instead of v_i - v_j gives the falling block's faces a compression and a push.
   r.at_most("lattice.max_rms_speed_relative_to_com_m_s", lattice.max_rms_relative_speed_m_s,
             1e-12 * (lattice.com_speed_m_s + 1.0),
-            "derivation: zero pressure on the sub-rho0 lattice; 1e-12 m/s allows for round-off");
+            "Galilean invariance: a uniformly moving lattice below rho0 feels no force; catches "
+            "absolute instead of relative velocities in a pair term (docs/validation.md#free_fall)");
   // Jittered start (the paper's "mild free-fall jitter"): +-0.05 spacing per coordinate. The
   // density solve removes the overlap of a displaced particle within one step, so its speed is at
   // most its displacement sqrt(3) j per dt; after that no force acts on an unconfined block.
   const double jitter = 0.05 * spacing;
   const FreeFallMetrics jittered = measure_free_fall(jitter);
   r.at_most("jittered.discrete_trajectory_error", jittered.discrete_trajectory_error, 1e-9,
-            "issue 3: internal forces cancel pairwise; 1e-9 relative");
+            "internal forces cancel pairwise; 1e-9 relative (docs/validation.md#free_fall)");
   r.at_most("jittered.max_rms_speed_relative_to_com_m_s", jittered.max_rms_relative_speed_m_s,
             std::sqrt(3.0) * jitter / dt,
             "derivation: overlap removed within one step, speed <= sqrt(3) jitter / dt");

@@ -1,5 +1,5 @@
-// Validation case `hydrostatic`: a water column at rest in a box of Akinci 2012 boundary particles
-// under gravity (cases/hydrostatic.json). After settling the interior pressure must match
+// Validation cases `hydrostatic*`: a liquid column at rest under gravity (cases/hydrostatic.json,
+// Akinci 2012 walls; with water's viscosity; with the default configuration). After settling the interior pressure must match
 // rho0 |g| (H_s - z), the column keep its volume and the fluid come to rest.
 #pragma once
 #include <string>
@@ -21,15 +21,31 @@ struct HydrostaticMetrics {
   double initial_surface_m = 0;   // the same on the initial lattice
   double top_layer_height_m = 0;  // mean height of the top layer + r
   int interior_particles = 0;
+  // Over the last second of the run (docs/validation.md#hydrostatic):
+  double end_mean_max_speed_m_s = 0;   // mean of the per-step largest speed
+  double end_peak_max_speed_m_s = 0;   // its largest value
+  double end_mean_density_error_after_step_percent = 0;  // mean compression of the state left
+  double end_peak_particle_compression_percent = 0;      // largest (rho_i - rho0) / rho0
 };
 
-// Issue 3's rest criterion for the case's column: 1e-3 sqrt(|g| H0), H0 the fluid block's height.
+// The rest criterion for the case's column: 1e-3 sqrt(|g| H0), H0 the fluid block's height
+// (docs/validation.md#hydrostatic).
 double hydrostatic_speed_limit_m_s(const sim::CaseSettings& settings);
 
 // `overrides` are --set assignments applied to cases/hydrostatic.json (e.g. another boundary).
 HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides,
                                        const std::string& plot_csv_path);
+HydrostaticMetrics measure_hydrostatic(const sim::CaseSettings& settings,
+                                       const std::string& plot_csv_path);
 
+// The case's rows for a column run with `settings` (cases/hydrostatic.json with changes).
+CaseResult hydrostatic_result(const std::string& name, const sim::CaseSettings& settings,
+                              const CaseOptions& options);
+// cases/hydrostatic.json (viscous liquid, Akinci walls).
 CaseResult run_hydrostatic(const CaseOptions& options);
+// The same with water's viscosity, nu = 1e-6 m^2/s.
+CaseResult run_hydrostatic_water(const CaseOptions& options);
+// The same column with cases/default.json's fluid, time step, solver and boundary model.
+CaseResult run_hydrostatic_default_configuration(const CaseOptions& options);
 
 }  // namespace gsph::validation

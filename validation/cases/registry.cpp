@@ -18,9 +18,16 @@ namespace gsph::validation {
 const std::vector<CaseEntry>& all_cases() {
   static const std::vector<CaseEntry> cases = {
       {"kernel_moments", "continuum and lattice moments of the SPH kernels", run_kernel_moments},
-      {"hydrostatic", "water column at rest: pressure, volume, decay to rest", run_hydrostatic},
+      {"hydrostatic", "viscous column at rest: pressure, volume, decay to rest", run_hydrostatic},
+      {"hydrostatic_water", "the column with water's viscosity (nu = 1e-6)", run_hydrostatic_water},
+      {"hydrostatic_default_configuration",
+       "the column with cases/default.json's boundary, viscosity, time step and solver",
+       run_hydrostatic_default_configuration},
       {"dam_break", "Martin & Moyce 1952 column collapse: front and residual height",
        run_dam_break},
+      {"dam_break_default_configuration",
+       "the dam break with cases/default.json's boundary, viscosity, time step and solver",
+       run_dam_break_default_configuration},
       {"free_fall", "unconfined block under gravity: centre of mass, relative motion",
        run_free_fall},
       {"momentum", "random velocities, no gravity: linear momentum per step", run_momentum},

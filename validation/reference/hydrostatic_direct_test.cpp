@@ -10,26 +10,16 @@
 #include <iostream>
 
 #include "validation/cases/case_files.h"
+#include "validation/cases/expect_case.h"
 #include "validation/cases/hydrostatic.h"
 
 namespace gsph::validation {
 namespace {
 
+// The hydrostatic case's rows, every one, with the direct pressure solve.
 TEST(HydrostaticDirect, PassesWithDirectPressureSolve) {
-  const HydrostaticMetrics m = measure_hydrostatic({"solver.pressure=direct"}, "");
-  std::cout << "pressure_l2_error_percent " << m.pressure_l2_error_percent
-            << "\nfinal_density_error_percent " << m.final_density_error_percent
-            << "\nheight_change_percent " << m.height_change_percent
-            << "\nlate_to_early_kinetic_energy " << m.late_to_early_kinetic_energy
-            << "\nfinal_max_speed_m_s " << m.final_max_speed_m_s << " (limit " << m.speed_limit_m_s
-            << ")\n";
-  EXPECT_LE(m.pressure_l2_error_percent, 2.0);  // issue 3: relative L2 <= 2 %
-  // The case's iterative tolerance: the direct solve reaches round-off, far below.
-  EXPECT_LE(m.final_density_error_percent,
-            load_shipped_case("hydrostatic").solver.density.max_density_error_percent);
-  EXPECT_LE(m.height_change_percent, 1.0);          // issue 3: volume change <= 1 %
-  EXPECT_LE(m.late_to_early_kinetic_energy, 1.0);   // issue 3: kinetic energy decays
-  EXPECT_LE(m.final_max_speed_m_s, m.speed_limit_m_s);  // issue 3: <= 1e-3 sqrt(|g| H)
+  expect_all_metrics_pass(hydrostatic_result(
+      "hydrostatic_direct", load_shipped_case("hydrostatic", {"solver.pressure=direct"}), {}));
 }
 
 }  // namespace

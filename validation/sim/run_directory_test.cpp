@@ -1,4 +1,4 @@
-// Pins the run directory of design.md: case.json, stats.csv (one row per step), residual
+// Pins the run directory (docs/design.md#run-directory): case.json, stats.csv (one row per step), residual
 // histories of the chosen steps and summary.json, and a diverged run that stops with
 // DivergenceError while leaving valid files with status "diverged".
 #include "sim/run_directory.h"
@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "sim/step_stats.h"
 #include "io/case_reader.h"
 #include "sim/run_case.h"
 #include "validation/cases/case_files.h"
@@ -78,6 +79,49 @@ TEST(RunDirectory, DivergedRunThrowsAndLeavesValidFiles) {
   EXPECT_NE(summary["message"].get<std::string>().find("particle"), std::string::npos);
   // Header + one row per completed step; the diverged step (counted in step_count) has no row.
   EXPECT_EQ(count_lines(read_text(dir + "/stats.csv")), simulation.step_count());
+}
+
+// The errors measured on the state each step left sit in stats.csv beside the solves' own
+// predictions, and summary.json names the worst of them (docs/validation.md#the-state-a-step-leaves).
+TEST(RunDirectory, StatsAndSummaryCarryTheErrorsOfTheStateEachStepLeft) {
+  const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/after_step";
+  std::filesystem::remove_all(dir);
+  nlohmann::json effective;
+  const CaseSettings settings = load_case(validation::case_file_path("dam_break"),
+                                          {"time.end_time_s=0.01"}, &effective);
+  Simulation simulation(settings);
+  const RunRecord record = run_simulation(simulation, effective, {dir, {}, false});
+  const std::string stats = read_text(dir + "/stats.csv");
+  const std::string header = stats.substr(0, stats.find('\n'));
+  for (const char* column : {"density_error_after_step_percent", "max_density_error_after_step_percent",
+                             "divergence_error_after_step_percent", "stretch_limited_gaussians"})
+    EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
+  double worst = 0;
+  for (const StepStats& s : record.steps) worst = std::max(worst, s.after_step.mean_compression_percent);
+  const nlohmann::json summary = io::parse_json_file(dir + "/summary.json");
+  EXPECT_EQ(summary["after_step"]["max_density_error_percent"].get<double>(), worst);
+  EXPECT_GT(worst, 0.0);  // a collapsing column is compressed somewhere in every step
+}
+
+// A fixed step whose CFL number passes the CFL mode's bound is flagged in summary.json (and warned
+// about once on stderr); a CFL-limited run is not.
+TEST(RunDirectory, FixedStepOverTheCflBoundIsFlagged) {
+  for (const char* mode : {"fixed", "cfl"}) {
+    const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/cfl_" + mode;
+    std::filesystem::remove_all(dir);
+    nlohmann::json effective;
+    // 2 m/s with dt = 2e-3 s: 1.4 spacings of 2r = 2.86 mm per step, over the bound 0.4.
+    const CaseSettings settings = load_case(
+        validation::case_file_path("dam_break"),
+        {"fluid_blocks=[{\"min_m\":[0,0,0],\"max_m\":[0.05715,0.01143,0.1143],\"velocity_m_s\":[2,0,0]}]",
+         std::string("time.mode=") + mode, "time.dt_s=2e-3", "time.end_time_s=4e-3"},
+        &effective);
+    Simulation simulation(settings);
+    run_simulation(simulation, effective, {dir, {}, false});
+    const nlohmann::json cfl = io::parse_json_file(dir + "/summary.json")["cfl"];
+    EXPECT_EQ(cfl["bound"].get<double>(), 0.4);
+    EXPECT_EQ(cfl["flagged"].get<bool>(), std::string(mode) == "fixed") << mode;
+  }
 }
 
 }  // namespace

@@ -1,0 +1,61 @@
+// The two kinds of rows: a check (numeric limit, passes or fails) and a reported number (no limit,
+// "limit": null and "passed": null in JSON, a dash in the table). A reported row never passes a
+// case and never fails it (docs/validation.md#kinds-of-rows).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "validation/cases/case_result.h"
+
+namespace gsph::validation {
+namespace {
+
+TEST(CaseResult, ReportedRowHasNullLimitAndNullVerdictInJson) {
+  CaseResult r;
+  r.name = "x";
+  r.at_most("checked", 1.0, 2.0, "a limit");
+  r.report("reported", 5.0, "no limit");
+  const nlohmann::json j = nlohmann::json::parse(to_json_line(r));
+  EXPECT_EQ(j["metrics"][0]["passed"], true);
+  EXPECT_EQ(j["metrics"][0]["limit"], 2.0);
+  EXPECT_TRUE(j["metrics"][1]["limit"].is_null());
+  EXPECT_TRUE(j["metrics"][1]["passed"].is_null());
+  EXPECT_EQ(j["passed"], true);
+}
+
+TEST(CaseResult, ReportedRowIsNeverShownAsPass) {
+  CaseResult r;
+  r.name = "x";
+  r.report("reported", 5.0, "no limit");
+  r.at_least("checked", 3.0, 2.0, "a limit");
+  const std::string table = to_text(r);
+  const std::string reported_line = table.substr(table.find("reported"), table.find('\n', table.find("reported")) - table.find("reported"));
+  EXPECT_EQ(reported_line.find("pass"), std::string::npos) << reported_line;
+  EXPECT_NE(reported_line.find("—"), std::string::npos) << reported_line;
+}
+
+TEST(CaseResult, CaseWithOnlyReportedRowsDoesNotPass) {
+  CaseResult r;
+  r.report("reported", 5.0, "no limit");
+  EXPECT_FALSE(r.passed());
+}
+
+TEST(CaseResult, FailingCheckFailsTheCaseWhateverTheReportedRows) {
+  CaseResult r;
+  r.report("reported", std::nan(""), "no limit");
+  r.at_most("checked", 3.0, 2.0, "a limit");
+  EXPECT_FALSE(r.passed());
+  r.metrics.back().value = 1.0;
+  EXPECT_TRUE(r.passed());  // a NaN in a reported row is shown, not judged
+}
+
+TEST(CaseResult, NanFailsACheck) {
+  CaseResult r;
+  r.at_most("checked", std::nan(""), 2.0, "a limit");
+  r.at_least("checked_low", std::nan(""), 2.0, "a limit");
+  EXPECT_FALSE(r.metrics[0].passed());
+  EXPECT_FALSE(r.metrics[1].passed());
+}
+
+}  // namespace
+}  // namespace gsph::validation
