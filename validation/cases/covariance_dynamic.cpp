@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "gaussian/covariance_update.h"
@@ -56,6 +57,10 @@ CaseResult run_covariance_dynamic(const CaseOptions& options) {
   // det(B Sigma B^T) = det(B)^2 det(Sigma) with B its step matrix.
   std::vector<double> expected_log_det[3];
   for (auto& e : expected_log_det) e.assign(n, 0.0);
+  // Sum over the steps of cond(Sigma_i) = lambda_max / lambda_min: the round-off of log det Sigma
+  // after one update is at most about 30 eps cond(Sigma) (docs/validation.md#covariance_dynamic).
+  std::vector<double> summed_condition[3];
+  for (auto& c : summed_condition) c.assign(n, 0.0);
   simulation.post_step_hooks.push_back([&](const sim::PostStepContext& context) {
     const gaussian::VelocityGradients g = gaussian::compute_velocity_gradients(
         context.fluid, context.neighbors.fluid, context.kernel, {});
@@ -73,6 +78,12 @@ CaseResult run_covariance_dynamic(const CaseOptions& options) {
       settings.integrator = integrators[k];
       singular[k] += gaussian::update_covariances_with_gradients(copies[k], g.gradient_1_s,
                                                                  context.dt_s, settings).singular;
+      for (std::size_t i = 0; i < n; ++i) {
+        const Vec3 lambda =
+            Eigen::SelfAdjointEigenSolver<Mat3>(copies[k].covariance_m2[i], Eigen::EigenvaluesOnly)
+                .eigenvalues();
+        summed_condition[k][i] += lambda.maxCoeff() / lambda.minCoeff();
+      }
     }
   });
   while (simulation.time_s() < simulation.settings().time.end_time_s) simulation.step();
@@ -83,18 +94,18 @@ CaseResult run_covariance_dynamic(const CaseOptions& options) {
     for (std::size_t i = 0; i < n; ++i) {
       const Mat3& s = copies[k].covariance_m2[i];
       ratios[k].push_back(s.determinant() / initial[i].determinant());
+      const double round_off = std::numeric_limits<double>::epsilon() * summed_condition[k][i];
       worst_log_det_error = std::max(
-          worst_log_det_error, std::abs(std::log(ratios[k].back()) - expected_log_det[k][i]));
+          worst_log_det_error,
+          std::abs(std::log(ratios[k].back()) - expected_log_det[k][i]) / round_off);
       const double lambda_min = Eigen::SelfAdjointEigenSolver<Mat3>(s).eigenvalues().minCoeff();
       min_eigenvalue_ratio = std::min(min_eigenvalue_ratio, lambda_min / initial[i].trace());
     }
     const std::string key = names[k];
-    // Round-off: about 1e-15 per step in each log det over the run's ~300 steps; 1e-9 leaves room
-    // for the ill-conditioned Sigma of stretched Gaussians (docs/validation.md#covariance_dynamic).
-    r.at_most(key + ".max_log_det_error", worst_log_det_error, 1e-9,
+    r.at_most(key + ".max_log_det_error_over_round_off", worst_log_det_error, 30,
               "det Sigma_N / det Sigma_0 = prod det(B_k)^2 of the integrator's step matrix B_k, "
-              "summed from the gradients alone; catches a wrong sign or factor of dt, or B applied "
-              "on one side (docs/validation.md#covariance_dynamic)");
+              "summed from the gradients alone, to 30 eps sum_k cond(Sigma_k); catches a wrong "
+              "sign or factor of dt, or B applied on one side (docs/validation.md#covariance_dynamic)");
     r.report(key + ".min_eigenvalue_over_trace_sigma0", min_eigenvalue_ratio,
              "smallest eigenvalue of Sigma over tr Sigma0 (positive by construction: B Sigma B^T)");
     r.report(key + ".singular_steps", static_cast<double>(singular[k]), "(I - dt L) singular: kept Sigma");
