@@ -1,6 +1,7 @@
-// Speed of the SuiteSparse implicit-pressure reference (issue 7): assembly of G and A = -G^T G,
-// CHOLMOD supernodal factorisation of G^T G, and the triangular solves, for a jittered cube of
-// fluid in an Akinci 2012 container (every particle active). Label: seed 1, OMP threads.
+// Speed of the SuiteSparse implicit-pressure reference (docs/validation.md#implicit_pressure):
+// assembly of G and A = -G^T G, CHOLMOD supernodal factorisation of G^T G, and the triangular
+// solves, for a jittered cube of fluid in an Akinci 2012 container (every particle active). Label:
+// seed 1, OMP threads.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 

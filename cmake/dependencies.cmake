@@ -1,6 +1,7 @@
 # Dependencies that Debian ships without a usable CMake config, wrapped as imported targets.
 
-# SuiteSparse 5.12: no CMake config on Debian 12 (design.md), so find headers and libraries by hand.
+# SuiteSparse 5.12: no CMake config on Debian 12 (docs/design.md#suitesparse), so find headers and
+# libraries by hand.
 find_path(SUITESPARSE_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 foreach(lib cholmod umfpack amd colamd camd ccolamd suitesparseconfig)
   find_library(SUITESPARSE_${lib}_LIBRARY ${lib})
@@ -28,7 +29,8 @@ endif()
 
 find_package(HDF5 REQUIRED COMPONENTS C)
 
-# VTK: Debian's libvtk9-dev conflicts with python3-paraview (design.md), so use ParaView's VTK.
+# VTK: Debian's libvtk9-dev conflicts with python3-paraview, so use ParaView's VTK
+# (docs/design.md#vtk).
 if(NOT VTK_DIR AND EXISTS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
   set(VTK_DIR /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
 endif()

@@ -1,4 +1,4 @@
-// The `gsph` command: run | fill | render | validate | info (design.md's command-line contract).
+// The `gsph` command: run | fill | render | validate | info (docs/design.md#command-line).
 // Exit codes: 0 ok, 1 a validation failed, 2 bad input or usage, 3 the simulation diverged,
 // 130 interrupted (checkpoint written), 70 an internal error (a bug).
 #include <CLI/CLI.hpp>

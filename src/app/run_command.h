@@ -1,6 +1,7 @@
-// `gsph run CASE.json [-o DIR] [--set key.path=value]...` and `gsph run --resume DIR`: loads a case,
-// runs it and writes the run directory (design.md). Bad case files: InputError (exit 2); a diverged
-// run: exit 3; SIGINT/SIGTERM: a checkpoint is written and the run stops with exit code 130.
+// `gsph run CASE.json [-o DIR] [--set key.path=value]...` and `gsph run --resume DIR`: loads a
+// case, runs it and writes the run directory (docs/design.md#run-directory). Bad case files:
+// InputError (exit 2); a diverged run: exit 3; SIGINT/SIGTERM: a checkpoint is written and the run
+// stops with exit code 130.
 #pragma once
 #include <string>
 #include <vector>

@@ -1,4 +1,5 @@
-// Eigen aliases used across the project: double precision for the solver (design.md).
+// Eigen aliases used across the project: double precision for the solver
+// (docs/design.md#precision).
 #pragma once
 #include <Eigen/Dense>
 #include <cstdint>

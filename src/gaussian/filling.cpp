@@ -49,7 +49,7 @@ ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settin
     throw InputError("", "filling", "a scene with at least one surface Gaussian", "none");
   GSPH_CHECK(particle_radius_m > 0, "particle radius > 0 (FluidSettings range)");
   const double r = particle_radius_m;
-  const double lattice_spacing = 2.0 * r;  // design.md: particle spacing 2r
+  const double lattice_spacing = 2.0 * r;  // docs/design.md#lattice: particle spacing 2r
   const double grid_spacing = settings.grid_spacing_factor * r;
   FillReport rep;
   rep.mode = settings.mode;

@@ -64,7 +64,8 @@ std::vector<Mat3> read_mat3s(hid_t g, const std::string& stem, const std::string
   return m;
 }
 
-// The H5Part frame layout (design.md): positions as x y z; the 9 covariance entries as covariance_0..8.
+// The H5Part frame layout (docs/design.md#h5part): positions as x y z; the 9 covariance entries as
+// covariance_0..8.
 void write_frame_datasets(hid_t g, const ParticleSet& p) {
   const std::size_t n = p.size();
   const char* axis[3] = {"x", "y", "z"};

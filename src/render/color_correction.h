@@ -12,7 +12,8 @@ namespace gsph::render {
 enum class ColorCorrectionMode { raw, tint_gamma };
 
 struct ColorCorrectionSettings {
-  ColorCorrectionMode mode = ColorCorrectionMode::raw;  // raw SH: gsph render's default (issue 5)
+  // Raw SH: gsph render's default (the paper, too, renders one scene, Hotdog, with raw SH).
+  ColorCorrectionMode mode = ColorCorrectionMode::raw;
   // Per-channel factor. The paper's code: (0.1, 0.3, 1.0) for most scenes, (0.3, 0.4, 1.5) ficus.
   Vec3 tint = Vec3(1, 1, 1);
   // Display exponent: colour^(1/gamma). The paper's code: 1.8 for most scenes, 1.5 for ficus.

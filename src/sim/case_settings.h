@@ -24,10 +24,10 @@ namespace gsph::sim {
 
 struct FluidSettings {
   double particle_radius_m = 0.005;        // the paper's r
-  double rest_density_kg_m3 = 1000;        // water (design.md)
+  double rest_density_kg_m3 = 1000;        // water (docs/design.md#units)
   double kinematic_viscosity_m2_s = 1e-6;  // water at 20 C
   sph::KernelType kernel = sph::KernelType::cubic_spline;  // SPlisHSPlasH's default kernel
-  double support_radius_factor = 4;        // h = 4 r (design.md, SPlisHSPlasH convention)
+  double support_radius_factor = 4;        // h = 4 r (SPlisHSPlasH, docs/design.md#lattice)
   double xsph_factor = 0;                  // XSPH epsilon; 0 = off
 };
 
@@ -113,7 +113,8 @@ void visit_fields(V& v, TimeSettings& s) {
 }
 
 // How the constant-density step is solved: DFSPH's projected Jacobi iteration, or the SuiteSparse
-// direct solve of the same system with an active-set loop (issue 7; small scenes only).
+// direct solve of the same system with an active-set loop (docs/validation.md#implicit_pressure;
+// small scenes only).
 enum class PressureSolver { iterative, direct };
 
 struct SolverSettings {
@@ -162,7 +163,7 @@ struct CaseSettings {
   std::vector<FluidBlockSettings> fluid_blocks;
   OutputSettings output;
   GuardSettings guard;
-  gaussian::CovarianceSettings covariance;  // issue 4: Sigma from the SPH velocity gradient
+  gaussian::CovarianceSettings covariance;  // Sigma from the SPH velocity gradient (the paper)
   SceneSettings scene;            // a 3DGS scene as the fluid (instead of fluid_blocks)
   render::RenderSettings render;  // PNG frames of the Gaussians during the run
 };

@@ -1,5 +1,5 @@
-// The Gaussian covariance update as a post-step hook of the simulation (issue 4: after each DFSPH
-// step, one more pass over the neighbour lists). Added by the Simulation when the case's
+// The Gaussian covariance update as a post-step hook of the simulation (after each DFSPH step, one
+// more pass over the neighbour lists; docs/design.md#step). Added by the Simulation when the case's
 // "covariance" section has enabled = true.
 #pragma once
 #include "gaussian/covariance_update.h"

@@ -1,6 +1,7 @@
-// The run directory of design.md: case.json (the effective case), stats.csv (one row per step),
-// residual_history.csv (per-iteration errors of the recorded steps) and summary.json. Every file is
-// rewritten atomically, so a run stopped at any moment leaves complete files of what was done.
+// The run directory (docs/design.md#run-directory): case.json (the effective case), stats.csv (one
+// row per step), residual_history.csv (per-iteration errors of the recorded steps) and
+// summary.json. Every file is rewritten atomically, so a run stopped at any moment leaves complete
+// files of what was done.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>

@@ -1,5 +1,5 @@
-// SPH smoothing kernels with compact support radius h (design.md: h = 4r): cubic spline and
-// Wendland C2, value and gradient. Normalised so that the integral of W over R^3 is 1.
+// SPH smoothing kernels with compact support radius h (docs/design.md#lattice: h = 4r): cubic
+// spline and Wendland C2, value and gradient. Normalised so that the integral of W over R^3 is 1.
 #pragma once
 #include <cmath>
 #include <numbers>

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Runs `gsph` on every file of the malformed-input corpus (validation/data/bad/expected.tsv) and
-checks the contract of design.md: exit code 2, a message on stderr that names the problem (the
-row's substring), no crash, and no output file left behind.
+checks the contract of docs/design.md#input-errors: exit code 2, a message on stderr that names
+the problem (the row's substring), no crash, and no output file left behind.
 Usage: bad_inputs_test.py GSPH_BINARY CORPUS_DIR"""
 import os
 import shutil

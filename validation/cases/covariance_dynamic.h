@@ -1,6 +1,7 @@
-// The covariance_dynamic case (issue 4, item 4): a small DFSPH dam break drives the covariance
-// update with the paper's plain gradient; the distribution of det Sigma / det Sigma0 at the end is
-// reported for the three integrators (a figure for the report; only positive definiteness is judged).
+// The covariance_dynamic case (docs/validation.md#covariance_dynamic): a small DFSPH dam break
+// drives the covariance update with the paper's plain gradient; the distribution of
+// det Sigma / det Sigma0 at the end is reported for the three integrators (a figure for the report;
+// only positive definiteness is judged).
 #pragma once
 #include "validation/cases/case_result.h"
 

@@ -11,7 +11,7 @@ KinematicLattice make_kinematic_lattice(int per_axis, double support_in_spacings
                                         const Mat3& velocity_gradient_1_s, unsigned seed) {
   KinematicLattice lattice;
   const double dx = 1.0 / 64;
-  const double rest_density = 1000;  // design.md
+  const double rest_density = 1000;  // docs/design.md#units
   lattice.spacing_m = dx;
   lattice.support_radius_m = support_in_spacings * dx;
   ParticleSet& p = lattice.particles;

@@ -1,6 +1,7 @@
-// Shared setup of the kinematic covariance cases (issue 4): a cubic particle lattice moving with a
-// prescribed linear velocity field v = L x (no dynamics), random anisotropic initial covariances,
-// the exact answer Sigma(t) = F Sigma0 F^T with F = exp(L t), and the error measures.
+// Shared setup of the kinematic covariance cases (docs/validation.md#covariance_shear): a cubic
+// particle lattice moving with a prescribed linear velocity field v = L x (no dynamics), random
+// anisotropic initial covariances, the exact answer Sigma(t) = F Sigma0 F^T with F = exp(L t), and
+// the error measures.
 #pragma once
 #include <vector>
 
@@ -21,8 +22,8 @@ struct KinematicLattice {
 };
 
 // per_axis^3 particles of spacing dx = 1/64 m (exact in binary) centred on the origin; support
-// radius support_in_spacings * dx (design.md: h = 4r = 2 dx). Sigma0_i = R_i diag(s_i^2) R_i^T
-// with s in [0.5, 2] dx and a random rotation (fixed seed).
+// radius support_in_spacings * dx (docs/design.md#lattice: h = 4r = 2 dx).
+// Sigma0_i = R_i diag(s_i^2) R_i^T with s in [0.5, 2] dx and a random rotation (fixed seed).
 KinematicLattice make_kinematic_lattice(int per_axis, double support_in_spacings,
                                         const Mat3& velocity_gradient_1_s, unsigned seed);
 

@@ -48,12 +48,14 @@ CaseResult run_covariance_rotation(const CaseOptions& options) {
   // Closed form of implicit Euler: in the plane (I - theta J)^-1 = (I + theta J) / (1 + theta^2)
   // (J^2 = -I), a rotation by arctan(theta) scaled by (1 + theta^2)^(-1/2); z is untouched.
   const double dt = 0.01;
-  const int steps = 1000;  // issue 4: N <= 1000 keeps round-off below 1e-12
+  const int steps = 1000;  // N <= 1000: round-off below 1e-12 (docs/validation.md#covariance_rotation)
   const double theta = kOmega_rad_s * dt;
   const Mat3 sigma = run(CovarianceIntegrator::implicit_euler, dt, steps);
   const double shrink = std::pow(1.0 + theta * theta, -steps);
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> plane(sigma.topLeftCorner<2, 2>());
-  const char* closed = "issue 4: implicit Euler closed form; 1e-12 relative (N = 1000 steps of round-off)";
+  const char* closed =
+      "implicit Euler closed form (docs/validation.md#covariance_rotation); 1e-12 relative "
+      "(N = 1000 steps of round-off)";
   r.at_most("implicit_euler.major_in_plane_eigenvalue_rel_error",
             std::abs(plane.eigenvalues()[1] / (4e-4 * shrink) - 1), 1e-12, closed);
   r.at_most("implicit_euler.minor_in_plane_eigenvalue_rel_error",
@@ -86,16 +88,20 @@ CaseResult run_covariance_rotation(const CaseOptions& options) {
         const std::string ratio_name = name + ".error_ratio.N" + std::to_string(n / 2) + "_to_N" +
                                        std::to_string(n);
         if (euler)
-          r.near(ratio_name, previous / error, 2.0, 0.1, "issue 4: first order, ratio in [1.9, 2.1]");
+          r.near(ratio_name, previous / error, 2.0, 0.1,
+                 "first order, ratio in [1.9, 2.1] (docs/validation.md#covariance_rotation)");
         else
-          r.near(ratio_name, previous / error, 4.0, 0.2, "issue 4: second order, ratio in [3.8, 4.2]");
+          r.near(ratio_name, previous / error, 4.0, 0.2,
+                 "second order, ratio in [3.8, 4.2] (docs/validation.md#covariance_rotation)");
       }
       previous = error;
     }
   }
   const Mat3 cayley = run(CovarianceIntegrator::cayley, dt, steps);
   r.at_most("cayley.det_rel_change", std::abs(cayley.determinant() / initial_covariance().determinant() - 1),
-            1e-12, "issue 4: Cayley of a skew L is orthogonal, det kept; round-off of N = 1000 steps");
+            1e-12,
+            "Cayley of a skew L is orthogonal, det kept; round-off of N = 1000 steps "
+            "(docs/validation.md#covariance_rotation)");
   r.at_most("exponential.error_vs_exact", error_vs_exact_rotation(CovarianceIntegrator::exponential, dt, steps),
             1e-12, "exp(dt L)^N = exp(L N dt) exactly; round-off of N = 1000 steps");
   if (!options.report_dir.empty()) write_metrics_csv(r, options.report_dir + "/covariance_rotation.csv");

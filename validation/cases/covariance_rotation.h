@@ -1,6 +1,6 @@
-// The covariance_rotation validation case (issue 4, item 2): rigid rotation L = skew(omega e_z).
-// Implicit Euler's closed form after N steps, and the observed orders of convergence of implicit
-// Euler (1) and Cayley (2) against the exact rotation.
+// The covariance_rotation validation case (docs/validation.md#covariance_rotation): rigid rotation
+// L = skew(omega e_z). Implicit Euler's closed form after N steps, and the observed orders of
+// convergence of implicit Euler (1) and Cayley (2) against the exact rotation.
 #pragma once
 #include "validation/cases/case_result.h"
 

@@ -15,7 +15,7 @@ using gaussian::VelocityGradientForm;
 constexpr double kShearRate_1_s = 2.0;
 constexpr int kSteps = 100;
 constexpr int kLatticePerAxis = 10;
-constexpr double kSupportInSpacings = 2.0;  // h = 4r = 2 dx (design.md)
+constexpr double kSupportInSpacings = 2.0;  // h = 4r = 2 dx (docs/design.md#lattice)
 
 Mat3 shear_gradient() {
   Mat3 l = Mat3::Zero();
@@ -54,7 +54,8 @@ CaseResult run_covariance_shear(const CaseOptions& options) {
       r.at_most(std::string(integrator_name(integrator)) + ".analytic_L.dt" +
                     (dt == 0.01 ? "0.01" : "0.25") + ".max_rel_frobenius_error",
                 error, 1e-12,
-                "issue 4: nilpotent L, every step exact; 1e-12 = round-off of 100 steps");
+                "nilpotent L, every step exact (docs/validation.md#covariance_shear); "
+                "1e-12 = round-off of 100 steps");
     }
 
   const double dt = 0.01;
@@ -68,7 +69,9 @@ CaseResult run_covariance_shear(const CaseOptions& options) {
     const auto report = run_sph_updates(lattice, kSteps, dt, settings, sph::KernelType::cubic_spline);
     r.at_most("implicit_euler.corrected_sph_L.interior.max_rel_frobenius_error",
               max_relative_error(lattice.particles.covariance_m2, lattice.initial, f, lattice.interior),
-              1e-10, "issue 4: L G^-1 is exact for linear fields; 1e-10 for round-off of the sums");
+              1e-10,
+              "L G^-1 is exact for linear fields (docs/validation.md#covariance_shear); "
+              "1e-10 for round-off of the sums");
     r.report("corrected_sph_L.fallbacks_per_step (of " +
                  std::to_string(lattice.particles.size()) + ")",
              static_cast<double>(report.correction_fallbacks),
@@ -96,7 +99,8 @@ CaseResult run_covariance_shear(const CaseOptions& options) {
     r.at_most("plain_sph_L.interior.bias_ratio_spread", bias_max - bias_min, 1e-12,
               "uniform lattice: the same sum at every interior particle, round-off only");
     r.near("plain_sph_L.interior.bias_ratio_vs_issue", bias_max, 1.020042, 1e-6,
-           "issue 4: the plain gradient is 2 % too large (cubic spline, h = 2 dx), 1.020042 to 7 digits");
+           "the plain gradient is 2 % too large (cubic spline, h = 2 dx), 1.020042 to 7 digits "
+           "(docs/validation.md#kernel_moments)");
     r.at_most("plain_sph_L.interior.max_rel_deviation_from_gL", off_pattern, 1e-12,
               "L_plain = L G with G = g I on the lattice (velocity_gradient.h); round-off");
     CovarianceSettings settings;  // plain, implicit Euler: the paper's update

@@ -1,5 +1,6 @@
-// The covariance_shear validation case (issue 4, item 1): simple shear L = gamma e_x e_y^T on a
-// particle lattice. L is nilpotent, so every integrator here is exact for any dt.
+// The covariance_shear validation case (docs/validation.md#covariance_shear): simple shear
+// L = gamma e_x e_y^T on a particle lattice. L is nilpotent, so every integrator here is exact
+// for any dt.
 #pragma once
 #include "validation/cases/case_result.h"
 

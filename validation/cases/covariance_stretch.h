@@ -1,6 +1,7 @@
-// The covariance_stretch validation case (issue 4, item 3): trace-free velocity gradients (pure
-// strain diag(a, -a, 0) and a general one). The paper's implicit Euler changes det Sigma at second
-// order; log(det Sigma_N / det Sigma_0) is compared with its leading term N dt^2 tr(L^2).
+// The covariance_stretch validation case (docs/validation.md#covariance_stretch): trace-free
+// velocity gradients (pure strain diag(a, -a, 0) and a general one). The paper's implicit Euler
+// changes det Sigma at second order; log(det Sigma_N / det Sigma_0) is compared with its leading
+// term N dt^2 tr(L^2).
 #pragma once
 #include "validation/cases/case_result.h"
 

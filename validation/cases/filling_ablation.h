@@ -32,7 +32,7 @@ struct AblationScene {
 };
 
 struct AblationOptions {
-  int frames = 20;                        // issue 5: the first 20 frames
+  int frames = 20;                        // the first 20 frames (docs/validation.md#filling_ablation)
   double frame_interval_s = 1.0 / 60.0;   // a 60 fps video frame (17 steps of the paper's dt)
   bool simulate = true;
 };

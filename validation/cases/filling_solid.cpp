@@ -123,9 +123,11 @@ void check_shape(CaseResult& result, const TestShape& shape, double r) {
   const double margin = solid.margin_factor * r;
   const ShapeFillMetrics m = measure_shape_fill(shape, one, r, margin);
   result.near(p + "solid_seeds_over_analytic", double(m.seeds) / m.analytic_count, 1.0, 0.03,
-              "issue 5: within 3 % of volume(shape shrunk by the margin r) / (2r)^3");
+              "within 3 % of volume(shape shrunk by the margin r) / (2r)^3 "
+              "(docs/validation.md#filling_solid)");
   result.at_most(p + "solid_seeds_outside_shape", double(m.seeds_outside), 0,
-                 "issue 5: seeds nothing outside the shape (analytic signed distance)");
+                 "seeds nothing outside the shape (analytic signed distance; "
+                 "docs/validation.md#filling_solid)");
   result.at_most(p + "solid_missed_points_deeper_than_margin_plus_2r",
                  double(m.missed_deep_points), 0,
                  "every lattice point at least one spacing deeper than the margin is seeded");
@@ -135,7 +137,7 @@ void check_shape(CaseResult& result, const TestShape& shape, double r) {
                   "lies within s/sqrt(2) of that Gaussian (samples at spacing s = r): depth >= "
                   "sqrt(m^2 - s^2/2)");
   result.at_most(p + "solid_1_vs_2_threads_differ", bitwise_equal(one, two) ? 0 : 1, 0,
-                 "design.md: bitwise identical for any thread count");
+                 "docs/design.md#determinism: bitwise identical for any thread count");
   result.report(p + "surface_gaussians", double(shape.surface.size()), "generated");
   result.report(p + "surface_kept_voxel", double(report.surface_kept), "one per 2r cell");
   result.report(p + "solid_seeds", double(m.seeds), "measured");

@@ -23,7 +23,8 @@ struct HydrostaticMetrics {
   int interior_particles = 0;
 };
 
-// Issue 3's rest criterion for the case's column: 1e-3 sqrt(|g| H0), H0 the fluid block's height.
+// The case's rest criterion, 1e-3 sqrt(|g| H0), H0 the fluid block's height
+// (docs/validation.md#hydrostatic).
 double hydrostatic_speed_limit_m_s(const sim::CaseSettings& settings);
 
 // `overrides` are --set assignments applied to cases/hydrostatic.json (e.g. another boundary).

@@ -158,7 +158,7 @@ void compare_on_scene(const std::string& scene, const CapturedDensitySolve& c, C
   r.at_least(scene + ".direct_factorization_ok", direct.factorization_ok ? 1 : 0, 1,
              "CHOLMOD factors G_S^T G_S (SPD when every active particle has neighbours)");
   r.at_most(scene + ".direct_relative_residual", direct.relative_residual, 1e-10,
-            "issue 7, check 4: |A_SS q_S - b_S| / |b_S| <= 1e-10");
+            "check 4 (docs/validation.md#implicit_pressure): |A_SS q_S - b_S| / |b_S| <= 1e-10");
   const reference::DirectSolveResult lu =
       reference::solve_on_active_set(system, b, active, reference::DirectFactorization::umfpack_lu);
   r.report(scene + ".umfpack_vs_cholmod_relative_difference", relative_difference(lu.q, direct.q),
@@ -218,14 +218,16 @@ void compare_on_scene(const std::string& scene, const CapturedDensitySolve& c, C
     csv += line;
   }
   r.at_most(scene + ".q_error_ratio_per_tolerance_step", worst_ratio, 1.0,
-            "issue 7, check 3: the error of q falls monotonically with the tolerance");
+            "check 3 (docs/validation.md#implicit_pressure): the error of q falls monotonically "
+            "with the tolerance");
   const double tight_error = relative_difference(tight.q, direct.q);
   std::snprintf(line, sizeof line, "%s,%g,%d,%.6e,%.6e\n", scene.c_str(), tight_tolerance,
                 tight.report.iterations, tight_error, tight.report.final_error_percent);
   csv += line;
   r.report(scene + ".tol_1e-10.iterations", tight.report.iterations, "DFSPH density solve from q = 0");
   r.at_most(scene + ".tol_1e-10.q_relative_error", tight_error, 1e-6,
-            "issue 7, check 3: converged DFSPH (1e-10 %) agrees with the direct solve to 1e-6");
+            "check 3 (docs/validation.md#implicit_pressure): converged DFSPH (1e-10 %) agrees with "
+            "the direct solve to 1e-6");
 }
 
 }  // namespace
@@ -235,7 +237,7 @@ CaseResult run_implicit_pressure(const CaseOptions& options) {
   r.name = "implicit_pressure";
   namespace scenes = implicit_pressure_scenes;
   // Operator identities: both sides add the same products in a different order, so they differ
-  // by round-off: ~50 neighbours x 50 terms of each entry at eps each, far below 1e-12 (issue 7).
+  // by round-off: ~50 neighbours x 50 terms of each entry at eps each, far below 1e-12.
   // The third block has the mirrored wall pressure (boundary term 2 q_i): A = D G unsymmetric.
   using sph::BoundaryPressure;
   const std::pair<bool, BoundaryPressure> blocks[] = {{false, BoundaryPressure::own},
@@ -249,9 +251,10 @@ CaseResult run_implicit_pressure(const CaseOptions& options) {
         !boundary ? "jittered_free" : (mirrored ? "jittered_akinci_mirrored" : "jittered_akinci");
     const OperatorCheck check = check_operator(c.fluid, c.pairs(), c.factor);
     r.at_most(key + ".operator_vs_assembled", check.operator_difference, 1e-12,
-              "issue 7, check 1: matrix-free A e_k vs assembled A, relative to max |A|");
+              "check 1 (docs/validation.md#implicit_pressure): matrix-free A e_k vs assembled A, "
+              "relative to max |A|");
     r.at_most(key + ".factor_vs_minus_inverse_diagonal", check.factor_difference, 1e-12,
-              "issue 7, check 2: DFSPH factor vs -1 / A_ii, relative");
+              "check 2 (docs/validation.md#implicit_pressure): DFSPH factor vs -1 / A_ii, relative");
     if (!mirrored)
       r.at_most(key + ".DG_vs_minus_GtG", check.symmetric_form_difference, 1e-12,
                 "uniform masses: D = -G^T, so D G = -G^T G up to round-off");
@@ -260,14 +263,14 @@ CaseResult run_implicit_pressure(const CaseOptions& options) {
     for (std::size_t i = 0; i < varied.size(); ++i) varied.mass_kg[i] *= 1 + 0.25 * std::sin(1.7 * i);
     const OperatorCheck nonuniform = check_operator(varied, c.pairs(), {});
     r.at_most(key + ".nonuniform_mass.operator_vs_assembled", nonuniform.operator_difference, 1e-12,
-              "issue 7, check 1 with masses varied by +-25 %");
+              "check 1 (docs/validation.md#implicit_pressure) with masses varied by +-25 %");
     const reference::DensitySystem system = reference::assemble_system(varied, c.pairs());
     std::vector<char> all(varied.size(), 1);
     const Vector e0 = reference::predicted_density_error(varied, c.pairs(), c.dt_s, c.rest_density_kg_m3);
     const reference::DirectSolveResult lu = reference::solve_on_active_set(
         system, -e0 / (c.dt_s * c.dt_s), all, reference::DirectFactorization::umfpack_lu);
     r.at_most(key + ".nonuniform_mass.umfpack_relative_residual", lu.relative_residual, 1e-10,
-              "issue 7, check 4 for the non-symmetric system");
+              "check 4 (docs/validation.md#implicit_pressure) for the non-symmetric system");
   }
   std::string csv = "scene,tolerance_percent,iterations,q_relative_error,density_error_percent\n";
   compare_on_scene("hydrostatic", capture_density_solve(scenes::hydrostatic_tank(),

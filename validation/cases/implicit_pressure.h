@@ -1,8 +1,8 @@
-// Validation case `implicit_pressure` (issue 7): the DFSPH constant-density solve against the
-// assembled system solved directly with SuiteSparse. Operator identities on jittered particles
-// (matrix-free A vs assembled A, factor vs -1/A_ii), and on a settled hydrostatic tank and a
-// dam-break frame the iterative pressure at decreasing tolerances against the direct solution
-// with the same active set.
+// Validation case `implicit_pressure` (docs/validation.md#implicit_pressure): the DFSPH
+// constant-density solve against the assembled system solved directly with SuiteSparse. Operator
+// identities on jittered particles (matrix-free A vs assembled A, factor vs -1/A_ii), and on a
+// settled hydrostatic tank and a dam-break frame the iterative pressure at decreasing tolerances
+// against the direct solution with the same active set.
 #pragma once
 #include "sim/case_settings.h"
 #include "validation/cases/case_result.h"

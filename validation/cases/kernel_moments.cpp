@@ -165,7 +165,9 @@ CaseResult run_kernel_moments(const CaseOptions& options) {
     double sum_minus_one;
     double g_diagonal;
   };
-  const char* lattice_source = "exact simple-cubic lattice sum (issue 2); 1e-6 absolute for round-off";
+  const char* lattice_source =
+      "exact simple-cubic lattice sum (docs/validation.md#kernel_moments); 1e-6 absolute for "
+      "round-off";
   for (const LatticeRow& row : {LatticeRow{sph::KernelType::cubic_spline, 2, -2.7534e-5, 1.020042},
                                 LatticeRow{sph::KernelType::wendland_c2, 2, 3.38430e-2, 0.982305},
                                 LatticeRow{sph::KernelType::cubic_spline, 3, 1.7947e-3, 1.010123}}) {

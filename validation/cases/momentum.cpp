@@ -49,7 +49,8 @@ CaseResult run_momentum(const CaseOptions&) {
   r.name = "momentum";
   const MomentumMetrics m = measure_momentum();
   r.at_most("max_momentum_change_per_step_over_sum_m_abs_v", m.max_momentum_change_per_step, 1e-12,
-            "issue 3: pairwise-symmetric forces conserve momentum; 1e-12 of sum m|v| per step");
+            "pairwise-symmetric forces conserve momentum; 1e-12 of sum m|v| per step "
+            "(docs/validation.md#momentum)");
   r.report("angular_momentum_drift_over_sum_m_r_v", m.angular_momentum_drift,
            "SPH pressure and viscosity forces along x_ij conserve L; XSPH does not exactly");
   return r;

@@ -1,5 +1,6 @@
-// Runs the kinematic covariance validation cases (issue 4: shear, rotation, stretch) and fails for
-// every metric over its limit; the limits and their sources are in validation/cases/covariance_*.cpp.
+// Runs the kinematic covariance validation cases (shear, rotation, stretch; docs/validation.md) and
+// fails for every metric over its limit; the limits and their sources are in
+// validation/cases/covariance_*.cpp.
 #include <gtest/gtest.h>
 
 #include "validation/cases/covariance_rotation.h"

@@ -46,7 +46,7 @@ TEST(InitialRelaxation, CompressedBlockRelaxesAndIsThreadIndependent) {
   // is far below what it does, and any increase would be a sign error.
   EXPECT_LT(a.final_compression_percent, 0.5 * a.initial_compression_percent);
   EXPECT_GT(a.steps, 0);
-  EXPECT_EQ(one.position_m, two.position_m);  // design.md: bitwise for any thread count
+  EXPECT_EQ(one.position_m, two.position_m);  // bitwise for any thread count (docs/design.md#determinism)
   EXPECT_EQ(a.final_compression_percent, b.final_compression_percent);
 }
 

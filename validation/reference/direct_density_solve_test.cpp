@@ -36,7 +36,8 @@ TEST(DirectDensitySolve, JitteredBlockSolutionIsComplementary) {
   EXPECT_TRUE(report.converged);
   EXPECT_TRUE(details.active_set_stable);
   EXPECT_GT(details.active_particles, 0u);
-  // Relative residual of a well-posed sparse solve: cond * eps; 1e-10 is issue 7's bound.
+  // Relative residual of a well-posed sparse solve: cond * eps; 1e-10 is the bound of
+  // docs/validation.md#implicit_pressure.
   EXPECT_LE(details.relative_residual, 1e-10);
   const reference::Vector e =
       reference::predicted_density_error(fluid, c.pairs(), c.dt_s, c.rest_density_kg_m3);

@@ -1,6 +1,6 @@
-// Pins the SuiteSparse implicit-pressure reference (issue 7): the implicit_pressure case (operator
-// identities, DFSPH vs direct pressure on a hydrostatic tank and a dam-break frame) and the
-// hydrostatic case run with solver.pressure = "direct".
+// Pins the SuiteSparse implicit-pressure reference (docs/validation.md#implicit_pressure): the
+// implicit_pressure case (operator identities, DFSPH vs direct pressure on a hydrostatic tank and a
+// dam-break frame) and the hydrostatic case run with solver.pressure = "direct".
 #include <gtest/gtest.h>
 
 #include "validation/cases/expect_case.h"

@@ -1,9 +1,9 @@
-// Issue 7: exact pressures keep a settled hydrostatic column at rest, and move it as the iterative
-// DFSPH solve does. The column (cases/hydrostatic.json) settles with the iterative solve; from the
-// same state the run then continues twice, once per solver, particle by particle compared.
-// From the initial lattice the two solves take different chaotic paths through the column's
-// rearrangement (hydrostatic_direct_test, README "Status"); this test is the comparison that
-// chaos does not blur.
+// Exact pressures keep a settled hydrostatic column at rest, and move it as the iterative DFSPH
+// solve does (docs/validation.md#settled_column_direct_test). The column (cases/hydrostatic.json)
+// settles with the iterative solve; from the same state the run then continues twice, once per
+// solver, particle by particle compared. From the initial lattice the two solves take different
+// chaotic paths through the column's rearrangement (hydrostatic_direct_test, README "Status"); this
+// test is the comparison that chaos does not blur.
 #include <gtest/gtest.h>
 
 #include <algorithm>

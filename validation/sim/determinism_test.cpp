@@ -1,5 +1,6 @@
-// Pins bitwise determinism across thread counts (design.md): a short dam break run with one and
-// with two OpenMP threads gives identical positions, velocities and pressures, bit for bit.
+// Pins bitwise determinism across thread counts (docs/design.md#determinism): a short dam break
+// run with one and with two OpenMP threads gives identical positions, velocities and pressures,
+// bit for bit.
 #include <gtest/gtest.h>
 #include <omp.h>
 

@@ -1,6 +1,7 @@
-// The fluid validation cases of issue 3 (free fall, momentum, solver convergence at step 120, the
-// Martin & Moyce dam break, the hydrostatic column): each runs its case and judges every metric
-// against the limit table in validation/cases/<case>.cpp, where each limit states its source.
+// The fluid validation cases of docs/validation.md (free fall, momentum, solver convergence at
+// step 120, the Martin & Moyce dam break, the hydrostatic column): each runs its case and judges
+// every metric against the limit table in validation/cases/<case>.cpp, where each limit states
+// its source.
 #include <gtest/gtest.h>
 
 #include "validation/cases/convergence.h"

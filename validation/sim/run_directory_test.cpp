@@ -1,5 +1,5 @@
-// Pins the run directory of design.md: case.json, stats.csv (one row per step), residual
-// histories of the chosen steps and summary.json, and a diverged run that stops with
+// Pins the run directory (docs/design.md#run-directory): case.json, stats.csv (one row per step),
+// residual histories of the chosen steps and summary.json, and a diverged run that stops with
 // DivergenceError while leaving valid files with status "diverged".
 #include "sim/run_directory.h"
 

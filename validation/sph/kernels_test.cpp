@@ -74,7 +74,8 @@ INSTANTIATE_TEST_SUITE_P(Kernels, KernelTest,
                          [](const auto& info) { return std::string(kernel_name(info.param)); });
 
 TEST(CubicSpline, LatticeValuesAtTwoSpacings) {
-  // Exact lattice sums (issue 2): 27 neighbours incl. self, sum V W - 1 = -2.7534e-5, G = 1.020042 I.
+  // Exact lattice sums (docs/validation.md#kernel_moments): 27 neighbours incl. self,
+  // sum V W - 1 = -2.7534e-5, G = 1.020042 I.
   const auto m = validation::lattice_moments(KernelType::cubic_spline, 2, 0, 1);
   EXPECT_EQ(m.neighbours_including_self, 27);
   EXPECT_NEAR(m.zeroth_minus_one, -2.7534e-5, 1e-6);
