@@ -39,7 +39,7 @@ VelocityGradients compute_velocity_gradients(const ParticleSet& particles,
 // L_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij (paper, "SPH discretization of grad v"),
 // G_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij. For a linear field v = L x, v_j - v_i = L (x_j - x_i),
 // so the plain L_i = L G_i and L_i G_i^-1 = L exactly. For a radial kernel grad_i W_ij is parallel
-// to x_j - x_i, so G_i is symmetric and equals the B_i = sum_j V_j grad_i W_ij (x) (x_j - x_i).
+// to x_j - x_i, so G_i is symmetric and equals B_i = sum_j V_j grad_i W_ij (x) (x_j - x_i).
 struct GradientAndMoment {
   Mat3 plain_gradient_1_s = Mat3::Zero();
   Mat3 moment = Mat3::Zero();  // G_i, symmetric, dimensionless

@@ -13,7 +13,7 @@ namespace gsph::sim {
 
 struct GuardSettings {
   // A solve counts as stalled when it hits max_iterations with error > stall_factor * tolerance
-  // (the 100x); the run stops after this many consecutive stalled steps.
+  // (docs/design.md#exit-codes); the run stops after this many consecutive stalled steps.
   double stall_factor = 100;
   int max_stalled_steps = 5;
   // A solve whose final average error exceeds this many percent of rho0 stops the run at once:

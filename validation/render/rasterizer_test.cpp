@@ -90,7 +90,7 @@ ParticleSet straddling_scene(std::uint32_t seed, int degree) {
 
 TEST(Rasterizer, TiledMatchesBruteForceOnRandomScenes) {
   // Both composite the same float operations in the same order per pixel, so they should agree
-  // exactly; 1e-6 per channel is the bound (room for a compiler contracting a multiply-add).
+  // exactly; 1e-6 per channel leaves room for a compiler contracting a multiply-add.
   const Camera camera = camera_at_origin(75, 53, 60);
   const Eigen::Vector3f background(0.2f, 0.4f, 0.6f);
   for (std::uint32_t seed : {1u, 2u, 3u, 4u}) {

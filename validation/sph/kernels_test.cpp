@@ -37,7 +37,8 @@ TEST_P(KernelTest, GradientPointsFromITowardsJ) {
 }
 
 TEST_P(KernelTest, GradientMatchesCentralDifference) {
-  // Step 1e-6 h: truncation error O(1e-12) relative, round-off O(1e-10); 1e-6 is the limit.
+  // Step 1e-6 h: truncation error O(1e-12) relative, round-off O(1e-10); 1e-6 is the limit of
+  // docs/validation.md#kernel_moments.
   const auto m = validation::continuum_moments(Kernel(GetParam(), 0.02), 10);
   EXPECT_LT(m.gradient_fd_max_rel, 1e-6);
 }
