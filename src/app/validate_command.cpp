@@ -27,7 +27,16 @@ int run_validate(const ValidateOptions& options) {
   if (!options.report_dir.empty()) std::filesystem::create_directories(options.report_dir);
   bool all_passed = true;
   for (const validation::CaseEntry* c : chosen) {
-    const validation::CaseResult result = c->run({options.report_dir});
+    validation::CaseResult result;
+    try {
+      result = c->run({options.report_dir});
+    } catch (const DivergenceError& e) {
+      // A solver change that makes a case blow up is a failed check, and the other cases still run.
+      result = {};
+      result.name = c->name;
+      result.at_least("ran_to_its_end", 0, 1, "the case's simulation did not diverge");
+      result.notes.push_back(e.what());
+    }
     all_passed = all_passed && result.passed();
     if (options.json)
       std::cout << validation::to_json_line(result) << std::endl;

@@ -1,5 +1,5 @@
 // One row of stats.csv: what one DFSPH step did (both solves, speed, CFL number) and the density
-// error of the state it left, measured on that state (docs/validation.md#the-state-a-step-leaves).
+// error of the state it left, measured on that state (docs/validation.md#after_step).
 #pragma once
 #include <cstddef>
 

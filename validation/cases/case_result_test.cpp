@@ -1,6 +1,6 @@
 // The two kinds of rows: a check (numeric limit, passes or fails) and a reported number (no limit,
 // "limit": null and "passed": null in JSON, a dash in the table). A reported row never passes a
-// case and never fails it (docs/validation.md#kinds-of-rows).
+// case and never fails it (docs/validation.md#rows).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>

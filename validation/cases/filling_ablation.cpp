@@ -79,7 +79,7 @@ std::vector<AblationVariantResult> run_ablation_scene(const AblationScene& scene
                                                       const AblationOptions& options,
                                                       const std::string& report_dir) {
   const double r = scene.particle_radius_m;
-  const sph::Kernel kernel(sph::KernelType::cubic_spline, 4 * r);  // design.md: h = 4r
+  const sph::Kernel kernel(sph::KernelType::cubic_spline, 4 * r);  // h = 4r (docs/design.md#lattice)
   const gaussian::PointKdTree surface_tree(scene.surface.position_m);
   Vec3 lo, hi;
   gaussian::bounding_box(scene.surface, lo, hi);

@@ -82,7 +82,7 @@ TEST(RunDirectory, DivergedRunThrowsAndLeavesValidFiles) {
 }
 
 // The errors measured on the state each step left sit in stats.csv beside the solves' own
-// predictions, and summary.json names the worst of them (docs/validation.md#the-state-a-step-leaves).
+// predictions, and summary.json names the worst of them (docs/validation.md#after_step).
 TEST(RunDirectory, StatsAndSummaryCarryTheErrorsOfTheStateEachStepLeft) {
   const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/after_step";
   std::filesystem::remove_all(dir);
