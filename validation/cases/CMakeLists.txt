@@ -23,6 +23,7 @@ add_library(gsph_cases
   covariance_stretch.cpp
   covariance_dynamic.cpp
   shear_mode_lattice_rate.cpp
+  viscous_shear_wave.cpp
 )
 target_include_directories(gsph_cases PUBLIC ${GSPH_SOURCE_DIR})
 target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian gsph_sim gsph_render)

@@ -12,6 +12,7 @@
 #include "validation/cases/hydrostatic.h"
 #include "validation/cases/kernel_moments.h"
 #include "validation/cases/momentum.h"
+#include "validation/cases/viscous_shear_wave.h"
 
 namespace gsph::validation {
 
@@ -24,6 +25,8 @@ const std::vector<CaseEntry>& all_cases() {
       {"free_fall", "unconfined block under gravity: centre of mass, relative motion",
        run_free_fall},
       {"momentum", "random velocities, no gravity: linear momentum per step", run_momentum},
+      {"viscous_shear_wave", "decay rate of a shear wave U cos(kz) against the SPH lattice rate",
+       run_viscous_shear_wave},
       {"convergence", "per-iteration errors of both solves at step 120 (paper Fig. 4)",
        run_convergence},
       {"implicit_pressure", "DFSPH density solve vs the assembled system solved by SuiteSparse",

@@ -22,7 +22,8 @@ std::string error_of(const nlohmann::json& root) {
 }
 
 TEST(CaseSettings, ShippedCasesLoad) {
-  for (const char* name : {"default", "dam_break", "hydrostatic", "free_fall", "momentum", "convergence"})
+  for (const char* name : {"default", "dam_break", "hydrostatic", "free_fall", "momentum",
+                           "convergence", "viscous_shear_wave"})
     EXPECT_NO_THROW(validation::load_shipped_case(name)) << name;
 }
 

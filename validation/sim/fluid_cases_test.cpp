@@ -1,6 +1,7 @@
 // The fluid validation cases of issue 3 (free fall, momentum, solver convergence at step 120, the
-// Martin & Moyce dam break, the hydrostatic column): each runs its case and judges every metric
-// against the limit table in validation/cases/<case>.cpp, where each limit states its source.
+// Martin & Moyce dam break, the hydrostatic column) and the viscous shear wave: each runs its case
+// and judges every metric against the limit table in validation/cases/<case>.cpp, where each limit
+// states its source.
 #include <gtest/gtest.h>
 
 #include "validation/cases/convergence.h"
@@ -9,6 +10,7 @@
 #include "validation/cases/free_fall.h"
 #include "validation/cases/hydrostatic.h"
 #include "validation/cases/momentum.h"
+#include "validation/cases/viscous_shear_wave.h"
 
 namespace gsph::validation {
 namespace {
@@ -17,6 +19,9 @@ TEST(FluidCases, FreeFall) { expect_all_metrics_pass(run_free_fall({build_report
 TEST(FluidCases, Momentum) { expect_all_metrics_pass(run_momentum({build_report_dir()})); }
 TEST(FluidCases, ConvergenceAtStep120) { expect_all_metrics_pass(run_convergence({build_report_dir()})); }
 TEST(FluidCases, DamBreakMartinMoyce) { expect_all_metrics_pass(run_dam_break({build_report_dir()})); }
+TEST(FluidCases, ViscousShearWave) {
+  expect_all_metrics_pass(run_viscous_shear_wave({build_report_dir()}));
+}
 TEST(FluidCases, Hydrostatic) { expect_all_metrics_pass(run_hydrostatic({build_report_dir()})); }
 
 }  // namespace
