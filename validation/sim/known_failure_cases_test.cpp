@@ -1,0 +1,26 @@
+// Validation cases that fail today, kept visible (label known_failure; `ctest -L known_failure`,
+// results/validation.md): the hydrostatic column with water's viscosity, and the column and the
+// dam break with the configuration of cases/default.json (docs/validation.md#hydrostatic,
+// docs/validation.md#dam_break). Each runs the case's full table; a fixed defect moves its test
+// into fluid_cases_test.cpp.
+#include <gtest/gtest.h>
+
+#include "validation/cases/dam_break.h"
+#include "validation/cases/expect_case.h"
+#include "validation/cases/hydrostatic.h"
+
+namespace gsph::validation {
+namespace {
+
+TEST(KnownFailure, HydrostaticWater) {
+  expect_all_metrics_pass(run_hydrostatic_water({build_report_dir()}));
+}
+TEST(KnownFailure, HydrostaticDefaultConfiguration) {
+  expect_all_metrics_pass(run_hydrostatic_default_configuration({build_report_dir()}));
+}
+TEST(KnownFailure, DamBreakDefaultConfiguration) {
+  expect_all_metrics_pass(run_dam_break_default_configuration({build_report_dir()}));
+}
+
+}  // namespace
+}  // namespace gsph::validation
