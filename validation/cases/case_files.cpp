@@ -18,8 +18,9 @@ double kinetic_energy_j(const ParticleSet& particles) {
   return sum;
 }
 
-sim::CaseSettings with_default_configuration(sim::CaseSettings geometry) {
-  const sim::CaseSettings configuration = load_shipped_case("default");
+sim::CaseSettings with_configuration_of(const std::string& configuration_case,
+                                        sim::CaseSettings geometry) {
+  const sim::CaseSettings configuration = load_shipped_case(configuration_case);
   const double resolution_m = geometry.fluid.particle_radius_m;
   geometry.fluid = configuration.fluid;
   geometry.fluid.particle_radius_m = resolution_m;

@@ -16,9 +16,10 @@ sim::CaseSettings load_shipped_case(const std::string& name,
                                     const std::vector<std::string>& overrides = {});
 
 // `geometry` (its box, fluid blocks, particle radius, gravity, end time and output) run with the
-// physics and solver configuration of cases/default.json (fluid, time step, solver, boundary model
-// and options, guard): what a user runs by default, validated on an analytic case.
-sim::CaseSettings with_default_configuration(sim::CaseSettings geometry);
+// physics and solver configuration of cases/<configuration>.json (fluid, time step, solver,
+// boundary model and options, guard): e.g. "default", what a user runs by default, or "paper",
+// the paper's own setting, validated on an analytic case (docs/validation.md#default_configuration).
+sim::CaseSettings with_configuration_of(const std::string& configuration, sim::CaseSettings geometry);
 
 // The kinetic energy sum 1/2 m v^2 in index order (J).
 double kinetic_energy_j(const ParticleSet& particles);

@@ -69,7 +69,7 @@ double interpolate(const std::vector<double>& t, const std::vector<double>& y, d
 }  // namespace
 
 DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_prefix,
-                                  bool default_configuration) {
+                                  const std::string& configuration) {
   const double a = column_width_m;
   const double r = a / (2.0 * particles_across);
   const double slab = slab_layers * 2 * r;
@@ -80,7 +80,7 @@ DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_p
   std::snprintf(buffer, sizeof buffer, "boundary.box_max_m=[%.17g,%.17g,%.17g]", 6 * a, slab, 2.5 * a);
   overrides.push_back(buffer);
   sim::CaseSettings settings = load_shipped_case("dam_break", overrides);
-  if (default_configuration) settings = with_default_configuration(settings);
+  if (!configuration.empty()) settings = with_configuration_of(configuration, settings);
   sim::Simulation simulation(settings);
   const double g = settings.gravity_m_s2.norm();
   DamBreakSeries series;
@@ -157,7 +157,7 @@ DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_p
 
 namespace {
 
-CaseResult dam_break_result(const std::string& name, bool default_configuration,
+CaseResult dam_break_result(const std::string& name, const std::string& configuration,
                             const CaseOptions& options) {
   CaseResult r;
   r.name = name;
@@ -166,7 +166,7 @@ CaseResult dam_break_result(const std::string& name, bool default_configuration,
     const std::string prefix = options.report_dir.empty()
                                    ? ""
                                    : options.report_dir + "/" + name + "_n" + std::to_string(across);
-    const DamBreakMetrics m = measure_dam_break(across, prefix, default_configuration);
+    const DamBreakMetrics m = measure_dam_break(across, prefix, configuration);
     const std::string k = "n" + std::to_string(across) + ".";
     r.at_most(k + "rms_relative_T_error_no_shift", m.rms_relative_T_error, 0.10,
               "RMS relative error in T <= 10 % over marks 2 <= Z <= 4.11" + cite);
@@ -184,11 +184,15 @@ CaseResult dam_break_result(const std::string& name, bool default_configuration,
 }  // namespace
 
 CaseResult run_dam_break(const CaseOptions& options) {
-  return dam_break_result("dam_break", false, options);
+  return dam_break_result("dam_break", "", options);
 }
 
 CaseResult run_dam_break_default_configuration(const CaseOptions& options) {
-  return dam_break_result("dam_break_default_configuration", true, options);
+  return dam_break_result("dam_break_default_configuration", "default", options);
+}
+
+CaseResult run_dam_break_paper_configuration(const CaseOptions& options) {
+  return dam_break_result("dam_break_paper_configuration", "paper", options);
 }
 
 }  // namespace gsph::validation

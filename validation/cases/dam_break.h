@@ -24,12 +24,14 @@ struct DamBreakMetrics {
 
 // Runs the case with a/(2r) = particles_across and writes <prefix>_front.csv (T,Z) and
 // <prefix>_height.csv (tau,H) if prefix is not empty.
-// default_configuration: cases/default.json's boundary model, viscosity, time step and solver
-// at this resolution (with_default_configuration).
+// configuration: empty for cases/dam_break.json's own, or a shipped case ("default", "paper")
+// whose boundary model, viscosity, time step and solver run at this resolution
+// (with_configuration_of).
 DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_prefix,
-                                  bool default_configuration = false);
+                                  const std::string& configuration = "");
 
 CaseResult run_dam_break(const CaseOptions& options);
 CaseResult run_dam_break_default_configuration(const CaseOptions& options);
+CaseResult run_dam_break_paper_configuration(const CaseOptions& options);
 
 }  // namespace gsph::validation

@@ -266,7 +266,12 @@ CaseResult run_hydrostatic_water(const CaseOptions& options) {
 
 CaseResult run_hydrostatic_default_configuration(const CaseOptions& options) {
   return hydrostatic_result("hydrostatic_default_configuration",
-                            with_default_configuration(load_shipped_case("hydrostatic")), options);
+                            with_configuration_of("default", load_shipped_case("hydrostatic")), options);
+}
+
+CaseResult run_hydrostatic_paper_configuration(const CaseOptions& options) {
+  return hydrostatic_result("hydrostatic_paper_configuration",
+                            with_configuration_of("paper", load_shipped_case("hydrostatic")), options);
 }
 
 }  // namespace gsph::validation

@@ -1,5 +1,5 @@
 // Validation cases `hydrostatic*`: a liquid column at rest under gravity (cases/hydrostatic.json,
-// Akinci 2012 walls; with water's viscosity; with the default configuration). After settling the interior pressure must match
+// Akinci 2012 walls; with water's viscosity; with the default and with the paper's configuration). After settling the interior pressure must match
 // rho0 |g| (H_s - z), the column keep its volume and the fluid come to rest.
 #pragma once
 #include <string>
@@ -47,5 +47,7 @@ CaseResult run_hydrostatic(const CaseOptions& options);
 CaseResult run_hydrostatic_water(const CaseOptions& options);
 // The same column with cases/default.json's fluid, time step, solver and boundary model.
 CaseResult run_hydrostatic_default_configuration(const CaseOptions& options);
+// The same column with cases/paper.json's (the paper's AABB clamp and fixed dt).
+CaseResult run_hydrostatic_paper_configuration(const CaseOptions& options);
 
 }  // namespace gsph::validation

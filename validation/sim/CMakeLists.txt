@@ -8,3 +8,6 @@ gsph_add_test(sim_dfsph_test
 gsph_add_test(sim_validation_test LABEL validation
   SOURCES fluid_cases_test.cpp resting_column_test.cpp
   LIBS gsph_sim gsph_cases)
+gsph_add_test(known_failure_cases_test LABEL known_failure TIMEOUT 1800
+  SOURCES known_failure_cases_test.cpp
+  LIBS gsph_sim gsph_cases)

@@ -23,7 +23,7 @@ std::string error_of(const nlohmann::json& root) {
 
 TEST(CaseSettings, ShippedCasesLoad) {
   for (const char* name : {"default", "dam_break", "hydrostatic", "free_fall", "momentum",
-                           "convergence", "viscous_shear_wave"})
+                           "convergence", "viscous_shear_wave", "paper"})
     EXPECT_NO_THROW(validation::load_shipped_case(name)) << name;
 }
 

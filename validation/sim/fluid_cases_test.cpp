@@ -19,6 +19,10 @@ TEST(FluidCases, FreeFall) { expect_all_metrics_pass(run_free_fall({build_report
 TEST(FluidCases, Momentum) { expect_all_metrics_pass(run_momentum({build_report_dir()})); }
 TEST(FluidCases, ConvergenceAtStep120) { expect_all_metrics_pass(run_convergence({build_report_dir()})); }
 TEST(FluidCases, DamBreakMartinMoyce) { expect_all_metrics_pass(run_dam_break({build_report_dir()})); }
+// The configuration users run by default (cases/default.json) on the same experiment.
+TEST(FluidCases, DamBreakDefaultConfiguration) {
+  expect_all_metrics_pass(run_dam_break_default_configuration({build_report_dir()}));
+}
 TEST(FluidCases, ViscousShearWave) {
   expect_all_metrics_pass(run_viscous_shear_wave({build_report_dir()}));
 }

@@ -1,7 +1,7 @@
 // Validation cases that fail today, kept visible (label known_failure; `ctest -L known_failure`,
-// results/validation.md): the hydrostatic column with water's viscosity, and the column and the
-// dam break with the configuration of cases/default.json (docs/validation.md#hydrostatic,
-// docs/validation.md#dam_break). Each runs the case's full table; a fixed defect moves its test
+// results/validation.md): the hydrostatic column with water's viscosity and with the configurations
+// of cases/default.json and cases/paper.json, and the dam break with the paper's
+// (docs/validation.md#default_configuration). Each runs the case's full table; a fixed defect moves its test
 // into fluid_cases_test.cpp.
 #include <gtest/gtest.h>
 
@@ -18,8 +18,11 @@ TEST(KnownFailure, HydrostaticWater) {
 TEST(KnownFailure, HydrostaticDefaultConfiguration) {
   expect_all_metrics_pass(run_hydrostatic_default_configuration({build_report_dir()}));
 }
-TEST(KnownFailure, DamBreakDefaultConfiguration) {
-  expect_all_metrics_pass(run_dam_break_default_configuration({build_report_dir()}));
+TEST(KnownFailure, HydrostaticPaperConfiguration) {
+  expect_all_metrics_pass(run_hydrostatic_paper_configuration({build_report_dir()}));
+}
+TEST(KnownFailure, DamBreakPaperConfiguration) {
+  expect_all_metrics_pass(run_dam_break_paper_configuration({build_report_dir()}));
 }
 
 }  // namespace
