@@ -195,16 +195,24 @@ void add_metrics(CaseResult& result, const std::vector<AblationVariantResult>& r
     result.at_most(p + "jitter_over_no_filling", solid->jitter_mean_m_s / none->jitter_mean_m_s,
                    1.0, "paper Fig. 2: solid has a lower early-frame jitter than no filling "
                    "(docs/validation.md#filling_ablation)");
-  if (relaxed != nullptr && judge_rest_density && relaxed->bulk.count > 0)
-    result.near(solid->scene + ".solid_relaxed.mean_rho_over_rho0_bulk_checked", relaxed->bulk.mean,
-                1.0, 0.02,
-                "the relaxed fill keeps the rest density (within 2 % like the solid fill): catches "
-                "a relaxation that lowers the jitter by spreading the fluid out "
-                "(docs/validation.md#filling_ablation)");
   if (relaxed != nullptr && !relaxed->jitter_m_s.empty())
     result.report(solid->scene + ".solid_relaxed.jitter_over_solid",
                   relaxed->jitter_mean_m_s / solid->jitter_mean_m_s,
                   "below 1 by construction: the relaxation runs until nothing is compressed");
+}
+
+// Trained-like surfaces: Gaussians at spacing r (4 per 2r cell), about 12 lattice spacings
+// across each shape's thickest part, r = 0.05.
+std::vector<AblationScene> ablation_shapes() {
+  std::vector<AblationScene> shapes(3);
+  shapes[0].name = "sphere";
+  shapes[0].surface = sphere_shell(0.6, 0.05).surface;
+  shapes[1].name = "torus";
+  shapes[1].surface = torus_shell(0.8, 0.3, 0.05).surface;
+  shapes[2].name = "box";
+  shapes[2].surface = box_shell(Vec3(0.4, 0.4, 0.4), 0.05).surface;
+  for (AblationScene& shape : shapes) shape.particle_radius_m = 0.05;
+  return shapes;
 }
 
 // The shipped donut scene at r = 0.01 in the normalised (longest side 1) scene: 2x the paper's r,
@@ -226,17 +234,8 @@ CaseResult run_filling_ablation(const CaseOptions& options) {
   AblationOptions ablation;
   std::vector<AblationVariantResult> rows;
 
-  // Trained-like surfaces: Gaussians at spacing r (4 per 2r cell), about 12 lattice spacings
-  // across each shape's thickest part.
-  std::vector<AblationScene> shapes(3);
-  shapes[0].name = "sphere";
-  shapes[0].surface = sphere_shell(0.6, 0.05).surface;
-  shapes[1].name = "torus";
-  shapes[1].surface = torus_shell(0.8, 0.3, 0.05).surface;
-  shapes[2].name = "box";
-  shapes[2].surface = box_shell(Vec3(0.4, 0.4, 0.4), 0.05).surface;
+  std::vector<AblationScene> shapes = ablation_shapes();
   for (AblationScene& shape : shapes) {
-    shape.particle_radius_m = 0.05;
     const std::vector<AblationVariantResult> shape_rows =
         run_ablation_scene(shape, ablation, options.report_dir);
     add_metrics(result, shape_rows, true);
@@ -251,6 +250,28 @@ CaseResult run_filling_ablation(const CaseOptions& options) {
   rows.insert(rows.end(), donut_rows.begin(), donut_rows.end());
 
   if (!options.report_dir.empty()) write_summary_csv(rows, options.report_dir);
+  return result;
+}
+
+// The relaxed fill's bulk against the rest density: the relaxation (src/gaussian/initial_relaxation.h)
+// stops when nothing is compressed, so a lower jitter than the solid fill's holds by construction;
+// whether it got there by spreading the fluid out is what this judges.
+CaseResult run_filling_relaxation(const CaseOptions&) {
+  CaseResult result;
+  result.name = "filling_relaxation";
+  AblationOptions no_simulation;
+  no_simulation.simulate = false;
+  for (const AblationScene& shape : ablation_shapes())
+    for (const AblationVariantResult& row : run_ablation_scene(shape, no_simulation, "")) {
+      const std::string key = shape.name + "." + row.variant + ".mean_rho_over_rho0_bulk";
+      if (row.variant == std::string("solid"))
+        result.report(key, row.bulk.mean, "the unrelaxed solid fill, for comparison");
+      if (row.variant == std::string("solid_relaxed"))
+        result.near(key, row.bulk.mean, 1.0, 0.02,
+                    "the relaxed fill keeps the rest density within 2 %, like the solid fill; "
+                    "catches a relaxation that lowers the jitter by spreading the fluid out "
+                    "(docs/validation.md#filling_relaxation)");
+    }
   return result;
 }
 

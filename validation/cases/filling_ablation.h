@@ -43,5 +43,7 @@ std::vector<AblationVariantResult> run_ablation_scene(const AblationScene& scene
                                                       const std::string& report_dir);
 
 CaseResult run_filling_ablation(const CaseOptions& options);
+// The relaxed solid fill of the three test shapes against the rest density.
+CaseResult run_filling_relaxation(const CaseOptions& options);
 
 }  // namespace gsph::validation

@@ -47,6 +47,8 @@ const std::vector<CaseEntry>& all_cases() {
       {"filling_solid", "internal filling of test shapes and the donut scene", run_filling_solid},
       {"filling_ablation", "no filling / paper / solid / solid+relaxation: density and jitter",
        run_filling_ablation},
+      {"filling_relaxation", "the relaxed solid fill keeps the rest density in the bulk",
+       run_filling_relaxation},
       {"covariance_shear", "Sigma under simple shear: exact integrators, SPH gradient bias",
        run_covariance_shear},
       {"covariance_rotation", "Sigma under rigid rotation: implicit Euler closed form, orders",
