@@ -35,14 +35,19 @@ double hydrostatic_speed_limit_m_s(const sim::CaseSettings& settings);
 // `overrides` are --set assignments applied to cases/hydrostatic.json (e.g. another boundary).
 HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides,
                                        const std::string& plot_csv_path);
+// perturbation_seed > 0 moves every initial coordinate by a uniform random 1e-9 of the spacing.
 HydrostaticMetrics measure_hydrostatic(const sim::CaseSettings& settings,
-                                       const std::string& plot_csv_path);
+                                       const std::string& plot_csv_path,
+                                       unsigned perturbation_seed = 0);
 
-// The case's rows for a column run with `settings` (cases/hydrostatic.json with changes).
+// The case's rows for a column run with `settings` (cases/hydrostatic.json with changes); the end
+// speed of one run is a check only with judge_rest_speed (else reported: it samples chaos).
 CaseResult hydrostatic_result(const std::string& name, const sim::CaseSettings& settings,
-                              const CaseOptions& options);
+                              const CaseOptions& options, bool judge_rest_speed);
 // cases/hydrostatic.json (viscous liquid, Akinci walls).
 CaseResult run_hydrostatic(const CaseOptions& options);
+// The case's end state over three starts (one unperturbed, two moved by 1e-9 of the spacing).
+CaseResult run_hydrostatic_ensemble(const CaseOptions& options);
 // The same with water's viscosity, nu = 1e-6 m^2/s.
 CaseResult run_hydrostatic_water(const CaseOptions& options);
 // The same column with cases/default.json's fluid, time step, solver and boundary model.

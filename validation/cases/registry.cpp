@@ -20,6 +20,8 @@ const std::vector<CaseEntry>& all_cases() {
   static const std::vector<CaseEntry> cases = {
       {"kernel_moments", "continuum and lattice moments of the SPH kernels", run_kernel_moments},
       {"hydrostatic", "viscous column at rest: pressure, volume, decay to rest", run_hydrostatic},
+      {"hydrostatic_ensemble", "the viscous column's end state over three perturbed starts",
+       run_hydrostatic_ensemble},
       {"hydrostatic_water", "the column with water's viscosity (nu = 1e-6)", run_hydrostatic_water},
       {"hydrostatic_default_configuration",
        "the column with cases/default.json's boundary, viscosity, time step and solver",

@@ -19,7 +19,7 @@ namespace {
 // The hydrostatic case's rows, every one, with the direct pressure solve.
 TEST(HydrostaticDirect, PassesWithDirectPressureSolve) {
   expect_all_metrics_pass(hydrostatic_result(
-      "hydrostatic_direct", load_shipped_case("hydrostatic", {"solver.pressure=direct"}), {}));
+      "hydrostatic_direct", load_shipped_case("hydrostatic", {"solver.pressure=direct"}), {}, true));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Validation cases that fail today, kept visible (label known_failure; `ctest -L known_failure`,
-// results/validation.md): the hydrostatic column with water's viscosity and with the configurations
+// results/validation.md): the viscous column's rest over an ensemble of starts, the column with
+// water's viscosity and with the configurations
 // of cases/default.json and cases/paper.json, and the dam break with the paper's
 // (docs/validation.md#default_configuration), and the relaxed fill's bulk density
 // (docs/validation.md#filling_relaxation). Each runs the case's full table; a fixed defect moves its test
@@ -14,6 +15,9 @@
 namespace gsph::validation {
 namespace {
 
+TEST(KnownFailure, HydrostaticEnsembleComesToRest) {
+  expect_all_metrics_pass(run_hydrostatic_ensemble({}));
+}
 TEST(KnownFailure, HydrostaticWater) {
   expect_all_metrics_pass(run_hydrostatic_water({build_report_dir()}));
 }
