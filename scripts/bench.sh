@@ -195,8 +195,8 @@ out.append("Rates: best / median run (best = the min of the times). Iterations: 
 out.append("")
 out.append("## Reference figures (measured separately, SPlisHSPlasH 2.16)")
 out.append("")
-out.append("Single precision, AVX2, OpenMP, 2 cores, the same scene simulated for 1 s (as reported in the "
-           "performance issue; not re-measured by this script). Rates in parentheses are derived here from "
+out.append("Single precision, AVX2, OpenMP, 2 cores, the same scene simulated for 1 s ("
+           "not re-measured by this script). Rates in parentheses are derived here from "
            "the particle count and ms per step.")
 out.append("")
 out.append("| particles | boundary | steps | ms per step | M particle-steps/s | wall s per simulated s | "
@@ -263,7 +263,7 @@ if os.path.exists(render_json):
                    f"{min_med([ms(b, 'cpu_time') for b in runs], '{:.0f}')} | "
                    f"{tiles if tiles == '' else f'{tiles:.2f}'} |")
     out.append("")
-    out.append("SphereShell: Gaussians on a sphere shell filling an 800 x 800 view (the issue's renderer "
+    out.append("SphereShell: Gaussians on a sphere shell filling an 800 x 800 view (the renderer's "
                "target: 1M Gaussians of SH degree 3 in under 1 s on 2 cores). Donut: the bundled trained "
                "scene.")
     out.append("")

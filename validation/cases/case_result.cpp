@@ -68,7 +68,8 @@ std::string to_json_line(const CaseResult& result) {
                           {"value", number_or_string(m.value)},
                           {"comparison", comparison_name(m)},
                           {"limit", m.report_only ? nlohmann::json(nullptr) : number_or_string(m.limit)},
-                          {"passed", m.is_check() ? nlohmann::json(m.passed()) : nlohmann::json(nullptr)},
+                          {"passed", m.is_check() ? nlohmann::json(m.passed())
+                                                  : nlohmann::json(nullptr)},
                           {"source", m.source}};
     if (m.comparison == Comparison::near && !m.report_only) row["target"] = m.target;
     metrics.push_back(row);
@@ -92,7 +93,8 @@ std::string to_text(const CaseResult& result) {
       limit << std::setprecision(4) << m.limit;
       out << std::setw(26) << limit.str();
     }
-    out << ' ' << (m.is_check() ? (m.passed() ? "pass" : "FAIL") : "—   ") << "  " << m.source << '\n';
+    const char* verdict = m.is_check() ? (m.passed() ? "pass" : "FAIL") : "—   ";
+    out << ' ' << verdict << "  " << m.source << '\n';
   }
   for (const std::string& note : result.notes) out << "  note: " << note << '\n';
   return out.str();

@@ -79,7 +79,8 @@ CaseResult run_convergence(const CaseOptions& options) {
   for (const auto& [name, report, tolerance, warm_initial] :
        {std::tuple{"divergence", m.divergence, m.divergence_tolerance_percent,
                    m.divergence_warm_initial_percent},
-        std::tuple{"density", m.density, m.density_tolerance_percent, m.density_warm_initial_percent}}) {
+        std::tuple{"density", m.density, m.density_tolerance_percent,
+                   m.density_warm_initial_percent}}) {
     const std::string k = std::string(name) + ".";
     const std::string cite = " (docs/validation.md#convergence)";
     r.at_least(k + "initial_error_percent", report.initial_error_percent, tolerance,
@@ -88,10 +89,11 @@ CaseResult run_convergence(const CaseOptions& options) {
               "paper Fig. 4: the error falls in every iteration; catches a wrong factor, "
               "sign or over-relaxation" + cite);
     r.at_most(k + "iterations", static_cast<double>(report.iterations), kReferenceIterationCap,
-              "reaches the tolerance within SPlisHSPlasH's cap of 100 (the case allows 1000)" + cite);
-    r.report(k + "final_error_percent", report.history_percent.empty() ? report.initial_error_percent
-                                                                       : report.history_percent.back(),
-             "after the last iteration");
+              "reaches the tolerance within SPlisHSPlasH's cap of 100 (the case allows 1000)" +
+                  cite);
+    const double final_error = report.history_percent.empty() ? report.initial_error_percent
+                                                              : report.history_percent.back();
+    r.report(k + "final_error_percent", final_error, "after the last iteration");
     r.report(k + "mean_contraction_per_iteration", mean_contraction(report), "(e_N / e_0)^(1/N)");
     r.report(k + "warm_started_initial_error_percent", warm_initial,
              "the case's own step 120, with the warm start");
