@@ -230,11 +230,15 @@ PlyReadResult parse_ply(std::string_view bytes, const std::string& file) {
   std::vector<float> record(vertex.properties.size());
   std::size_t kept = 0;
   // Stores the vertex in `record` (one float per property, in header order) at slot `kept`,
-  // unless a used value is not finite or the quaternion is zero.
+  // unless a used value is not finite or the quaternion is zero. An infinite opacity logit is
+  // usable: 3DGS tools write opacity 1 as +inf (and 0 as -inf), and sigmoid(+-inf) is 1 or 0.
+  const PlyProperty* opacity_property = vertex.find("opacity");
   auto keep_record = [&]() {
     bool finite = true;
-    for (const Target& t : targets)
-      finite = finite && std::isfinite(record[t.property - vertex.properties.data()]);
+    for (const Target& t : targets) {
+      const float value = record[t.property - vertex.properties.data()];
+      finite = finite && (std::isfinite(value) || (t.property == opacity_property && std::isinf(value)));
+    }
     if (!finite) {
       ++result.dropped_non_finite;
       return;

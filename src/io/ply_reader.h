@@ -16,8 +16,9 @@ struct PlyReadResult {
   GaussianCloud cloud;
   PlyFormat format = PlyFormat::binary_little_endian;
   std::uint64_t vertices_in_file = 0;
-  // Gaussians dropped (not in `cloud`) with a warning: some value NaN or infinite, or a
-  // quaternion of length zero (no rotation). Indices in `cloud` are the file's with these removed.
+  // Gaussians dropped (not in `cloud`) with a warning: some value NaN or infinite (except an
+  // opacity logit of +-inf, which 3DGS tools write for opacity 1 or 0), or a quaternion of length
+  // zero (no rotation). Indices in `cloud` are the file's with these removed.
   std::size_t dropped_non_finite = 0;
   std::size_t dropped_zero_rotation = 0;
   std::vector<std::string> ignored_properties;  // vertex properties outside the 3DGS layout

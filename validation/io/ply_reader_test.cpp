@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "io/ply_convert.h"
 #include "io/ply_writer.h"
 #include "ply_test_cloud.h"
 
@@ -124,6 +125,24 @@ TEST(PlyReader, DropsNonFiniteGaussiansWithAWarning) {
     ASSERT_EQ(r.warnings.size(), 2u);
     EXPECT_NE(r.warnings[0].find("nan.ply: dropped 2 of 6 Gaussians with NaN or infinite"),
               std::string::npos);
+  }
+}
+
+// 3DGS tools write opacity 1 as the logit +inf (and 0 as -inf): those are opaque and transparent
+// Gaussians, not broken ones; a NaN logit still is.
+TEST(PlyReader, InfiniteOpacityLogitsAreOpaqueAndTransparentGaussians) {
+  GaussianCloud cloud = random_cloud(5, 3, false, 21);
+  cloud.opacity_logit[1] = INFINITY;
+  cloud.opacity_logit[2] = -INFINITY;
+  cloud.opacity_logit[4] = std::nanf("");
+  for (PlyFormat format : {PlyFormat::binary_little_endian, PlyFormat::ascii}) {
+    const PlyReadResult r = parse_ply(format_ply(cloud, format), "opaque.ply");
+    EXPECT_EQ(r.dropped_non_finite, 1u);
+    ASSERT_EQ(r.cloud.size(), 4u);
+    const ParticleSet p = to_particle_set(r.cloud);
+    EXPECT_EQ(p.opacity[1], 1.0);
+    EXPECT_EQ(p.opacity[2], 0.0);
+    EXPECT_EQ(p.opacity[3], activate_opacity(cloud.opacity_logit[3]));
   }
 }
 
