@@ -154,6 +154,7 @@ RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective
     if (!options.run_dir.empty()) write_run_files(options.run_dir, record);
     for (FrameSink* sink : options.sinks) sink->finish(record);
   };
+  if (!options.resume) simulation.compute_current_geometry();  // frame 0 with its densities
   if (!options.resume) write_frame();  // a resumed run has its frames up to the checkpoint
   if (options.handle_interrupts) install_interrupt_handlers();
   const double end = settings.time.end_time_s;

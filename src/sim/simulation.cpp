@@ -161,6 +161,10 @@ void Simulation::refresh_geometry() {
   geometry_valid_ = true;
 }
 
+void Simulation::compute_current_geometry() {
+  if (!geometry_valid_) refresh_geometry();
+}
+
 void Simulation::restore_state(SimulationState state) {
   GSPH_CHECK(state.fluid.size() == fluid_.size() || fluid_.size() == 0,
              "a checkpoint of this case has as many particles as the case creates");

@@ -83,6 +83,11 @@ class Simulation {
   // guard, hooks. Throws DivergenceError.
   const StepStats& step();
 
+  // Neighbour lists, densities and factors of the current positions, which step() otherwise
+  // computes first: the state before the first step then carries summation densities, not the
+  // rest density the constructor puts in. Does not change what the steps compute.
+  void compute_current_geometry();
+
   const CaseSettings& settings() const { return settings_; }
   const ParticleSet& fluid() const { return fluid_; }
   ParticleSet& fluid() { return fluid_; }

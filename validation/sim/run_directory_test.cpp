@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include "sim/step_stats.h"
 #include "io/case_reader.h"
 #include "sim/run_case.h"
+#include "sph/kernels.h"
 #include "validation/cases/case_files.h"
 
 namespace gsph::sim {
@@ -60,6 +62,42 @@ TEST(RunDirectory, WritesCaseStatsHistoriesSummaryAndFrames) {
   EXPECT_EQ(sink.frames.front().frame, 0);  // the initial state
   EXPECT_EQ(static_cast<long>(sink.frames.size()), 1 + steps / 10);
   EXPECT_EQ(sink.finished_steps, static_cast<std::size_t>(steps));
+}
+
+class FirstFrameSink : public FrameSink {
+ public:
+  void write_frame(const FrameInfo& info, const ParticleSet& fluid, const sph::BoundaryParticles*) override {
+    if (info.frame == 0) first = fluid;
+  }
+  ParticleSet first;
+};
+
+// Frame 0 (the VTK series' first file) shows the initial state's summation densities, not the
+// rest density the constructor puts in as a placeholder.
+TEST(RunDirectory, FirstFrameCarriesSummationDensities) {
+  nlohmann::json effective;
+  const CaseSettings settings =
+      load_case(validation::case_file_path("free_fall"), {"time.end_time_s=0.001"}, &effective);
+  Simulation simulation(settings);
+  FirstFrameSink sink;
+  run_simulation(simulation, effective, {"", {&sink}, false});
+  const ParticleSet& p = sink.first;
+  ASSERT_GT(p.size(), 0u);
+  // rho_i = sum_j m_j W(|x_i - x_j|) over every fluid particle (free_fall has no boundary).
+  const sph::Kernel kernel(settings.fluid.kernel, support_radius_m(settings.fluid));
+  double max_relative_error = 0, min_density = p.density_kg_m3[0];
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    double rho = 0;
+    for (std::size_t j = 0; j < p.size(); ++j)
+      rho += p.mass_kg[j] * kernel.value((p.position_m[i] - p.position_m[j]).norm());
+    max_relative_error = std::max(max_relative_error, std::abs(p.density_kg_m3[i] - rho) / rho);
+    min_density = std::min(min_density, p.density_kg_m3[i]);
+  }
+  EXPECT_LT(max_relative_error, 1e-12);  // summation order only
+  // A corner of the block sees about an eighth of an interior neighbourhood: 0.61 rho0 here.
+  EXPECT_LT(min_density, 0.7 * settings.fluid.rest_density_kg_m3);
+  // No pressure solve has run at t = 0, so there is no pressure yet.
+  for (double pressure : p.pressure_pa) EXPECT_EQ(pressure, 0.0);
 }
 
 TEST(RunDirectory, DivergedRunThrowsAndLeavesValidFiles) {
