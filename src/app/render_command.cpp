@@ -3,7 +3,11 @@
 #include "app/render_command.h"
 
 #include <chrono>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <sstream>
 
 #include "core/errors.h"
 #include "io/case_reader.h"
@@ -22,14 +26,17 @@ CLI::App* add_render_command(CLI::App& cli, RenderCommandOptions& o) {
   command->add_option("-o,--output", o.output_png, "output PNG")->required();
   command->add_option("--camera", o.camera_file,
                       "NeRF-Synthetic transforms_*.json (default: an orbit camera fitted to the scene)");
-  command->add_option("--frame", o.camera_frame, "frame index in the --camera file")->capture_default_str();
+  command->add_option("--frame", o.camera_frame, "frame index in the --camera file")
+      ->capture_default_str()
+      ->each([&o](const std::string&) { o.camera_frame_given = true; });
   command->add_option("--azimuth", orbit.azimuth_deg, "orbit azimuth, deg (-90: front of a z-up scene)")
       ->capture_default_str();
   command->add_option("--elevation", orbit.elevation_deg, "orbit elevation, deg")->capture_default_str();
   command->add_option("--fov", orbit.fov_x_deg, "horizontal field of view, deg")->capture_default_str();
   command->add_option("--up", o.up, "world up axis X Y Z (default 0 0 1)")->expected(3);
   command->add_option("--centre", o.centre_m, "orbit centre X Y Z (default: scene box centre)")->expected(3);
-  command->add_option("--radius", o.radius_m, "orbit radius, m (default: fit the scene)");
+  command->add_option("--radius", o.radius_m, "orbit radius, m (default: fit the scene)")
+      ->each([&o](const std::string&) { o.radius_given = true; });
   command->add_option("--width", s.width_px, "image width, px")->capture_default_str();
   command->add_option("--height", s.height_px, "image height, px")->capture_default_str();
   command->add_option("--background", o.background, "background R G B in [0, 1] (default black)")
@@ -40,7 +47,58 @@ CLI::App* add_render_command(CLI::App& cli, RenderCommandOptions& o) {
   return command;
 }
 
+namespace {
+
+std::string format_number(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+void require_flag_in(const char* flag, double value, Range range) {
+  if (!range.contains(value)) throw InputError("", flag, range.describe(), format_number(value));
+}
+
+void require_integer_flag_in(const char* flag, int value, Range range) {
+  if (!range.contains(value))
+    throw InputError("", flag, "an integer" + range.describe().substr(8), std::to_string(value));
+}
+
+void require_finite_vector_flag(const char* flag, const std::vector<double>& values) {
+  for (double x : values)
+    if (!std::isfinite(x)) throw InputError("", flag, "three finite numbers X Y Z", format_number(x));
+}
+
+// The flags with the ranges of the "render" settings they set (render_settings.h, camera.h), so
+// that no value reaches the camera or the image that the case file would refuse.
+void check_render_flags(const RenderCommandOptions& o) {
+  const render::RenderSettings& s = o.settings;
+  const render::OrbitCameraSettings& orbit = s.camera.orbit;
+  require_integer_flag_in("--width", s.width_px, Range::closed(1, 16384));
+  require_integer_flag_in("--height", s.height_px, Range::closed(1, 16384));
+  require_flag_in("--fov", orbit.fov_x_deg, Range::open(0, 180));
+  require_flag_in("--elevation", orbit.elevation_deg, Range::open(-90, 90));
+  if (!std::isfinite(orbit.azimuth_deg))
+    throw InputError("", "--azimuth", "a finite number", format_number(orbit.azimuth_deg));
+  if (o.radius_given) require_flag_in("--radius", o.radius_m, Range::positive());
+  require_finite_vector_flag("--centre", o.centre_m);
+  require_finite_vector_flag("--up", o.up);
+  if (o.up.size() == 3 && !render::usable_up_vector(Vec3(o.up[0], o.up[1], o.up[2])))
+    throw InputError("", "--up", "a non-zero vector X Y Z",
+                     format_number(o.up[0]) + " " + format_number(o.up[1]) + " " + format_number(o.up[2]));
+  if (o.camera_frame_given && o.camera_file.empty())
+    throw InputError("", "--frame", "--frame only together with --camera",
+                     "--frame " + std::to_string(o.camera_frame) + " without --camera");
+  std::string extension = std::filesystem::path(o.output_png).extension().string();
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".png")
+    throw InputError("", "-o", "a .png file", o.output_png);
+}
+
+}  // namespace
+
 int run_render(const RenderCommandOptions& options) {
+  check_render_flags(options);
   render::RenderSettings settings = options.settings;
   if (options.up.size() == 3) settings.camera.orbit.up = Vec3(options.up[0], options.up[1], options.up[2]);
   if (options.background.size() == 3)
@@ -52,6 +110,7 @@ int run_render(const RenderCommandOptions& options) {
     nlohmann::json json = io::write_settings(settings);
     for (const std::string& assignment : options.overrides) io::apply_override(json, assignment);
     io::read_settings(json, "--set", "", settings);
+    render::require_usable_camera(settings.camera, "--set", "camera");
   }
   io::PlyReadResult ply = io::read_ply(options.input_ply);
   const ParticleSet scene = io::to_particle_set(ply.cloud);
@@ -61,10 +120,9 @@ int run_render(const RenderCommandOptions& options) {
     settings.camera.transforms_frame = options.camera_frame;
   } else if (settings.camera.kind == render::CameraKind::orbit) {
     render::OrbitCameraSettings& orbit = settings.camera.orbit;
-    if (!(orbit.up.norm() > 0)) throw InputError("", "--up", "a non-zero vector X Y Z", "0 0 0");
     orbit = render::fit_orbit_to_points(orbit, scene.position_m, settings.width_px, settings.height_px);
     if (options.centre_m.size() == 3) orbit.centre_m = Vec3(options.centre_m[0], options.centre_m[1], options.centre_m[2]);
-    if (options.radius_m > 0) orbit.radius_m = options.radius_m;
+    if (options.radius_given) orbit.radius_m = options.radius_m;
   }
   const render::Camera camera =
       render::camera_for_frame(settings.camera, settings.width_px, settings.height_px, 0, "");

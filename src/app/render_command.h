@@ -13,10 +13,12 @@ struct RenderCommandOptions {
   std::string output_png;
   std::string camera_file;   // NeRF-Synthetic transforms_*.json; empty: orbit camera
   int camera_frame = 0;
+  bool camera_frame_given = false;  // --frame on the command line (it needs --camera)
   std::vector<double> centre_m;  // empty: centre of the scene's bounding box
   std::vector<double> up;        // empty: settings.camera.orbit.up
   std::vector<double> background;  // empty: settings.background
-  double radius_m = 0;           // 0: fit the scene into the view
+  double radius_m = 0;           // used when radius_given; otherwise fit the scene into the view
+  bool radius_given = false;
   std::vector<std::string> overrides;  // --set key.path=value on the "render" settings
   render::RenderSettings settings;     // flags write into it
 };

@@ -2,6 +2,7 @@
 #include "render/render_settings.h"
 
 #include <filesystem>
+#include <sstream>
 
 #include "core/errors.h"
 
@@ -23,6 +24,18 @@ Camera camera_for_frame(const CameraSettings& camera, int width_px, int height_p
                      std::to_string(camera.transforms_frame));
   return camera_from_opengl_camera_to_world(cameras.frames[camera.transforms_frame].transform_matrix,
                                             cameras.camera_angle_x_rad, width_px, height_px);
+}
+
+bool usable_up_vector(const Vec3& up) { return up.allFinite() && up.norm() >= 1e-6; }
+
+void require_usable_camera(const CameraSettings& camera, const std::string& file,
+                           const std::string& key_prefix) {
+  const Vec3& up = camera.orbit.up;
+  if (usable_up_vector(up)) return;
+  std::ostringstream found;
+  found << "[" << up.x() << ", " << up.y() << ", " << up.z() << "]";
+  throw InputError(file, key_prefix + ".orbit.up", "a non-zero vector (length at least 1e-6)",
+                   found.str());
 }
 
 RasterizeSettings rasterize_settings(const RenderSettings& settings) {

@@ -59,6 +59,14 @@ void visit_fields(V& v, RenderSettings& s) {
   v.section("color_correction", s.color_correction);
 }
 
+// An up vector the orbit camera can normalise: finite and of length at least 1e-6 (a shorter one,
+// down to zero, has no direction, and the camera would render a blank frame).
+bool usable_up_vector(const Vec3& up);
+// InputError naming `file` and "<key_prefix>.orbit.up" when the orbit's up vector is not usable
+// (the per-component range of visit_fields cannot refuse [0, 0, 0]).
+void require_usable_camera(const CameraSettings& camera, const std::string& file,
+                           const std::string& key_prefix);
+
 // The camera of frame `frame_index` (orbit: azimuth advanced by the step per frame; NeRF-Synthetic:
 // the chosen frame, the same for every frame index). `case_directory` resolves a relative
 // transforms_file. InputError if the transforms file is unreadable or the frame index too large.

@@ -59,6 +59,7 @@ CaseSettings read_case(const nlohmann::json& root, const std::string& file) {
       throw InputError(file, key, "static boxes only with boundary.model \"akinci2012\"",
                        "a static box with another model");
   }
+  render::require_usable_camera(s.render.camera, file, "render.camera");
   const sph::TimeStepSettings& t = s.time.step;
   if (t.min_dt_s > t.max_dt_s)
     throw InputError(file, "time.min_dt_s", "a value <= time.max_dt_s = " + std::to_string(t.max_dt_s),

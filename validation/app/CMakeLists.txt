@@ -14,3 +14,9 @@ add_test(NAME FullDisk.ClearErrorAndArchiveStaysReadable
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.py $<TARGET_FILE:gsph>
           ${GSPH_SOURCE_DIR}/cases/free_fall.json)
 set_tests_properties(FullDisk.ClearErrorAndArchiveStaysReadable PROPERTIES LABELS unit TIMEOUT 600)
+
+# `gsph render` and `gsph fill` from their command lines: flag ranges, output paths, SH rotation.
+gsph_add_test(app_commands_test
+  SOURCES command_inputs_test.cpp ${GSPH_SOURCE_DIR}/src/app/render_command.cpp
+          ${GSPH_SOURCE_DIR}/src/app/fill_command.cpp
+  LIBS gsph_render gsph_gaussian gsph_io CLI11::CLI11)

@@ -25,6 +25,14 @@ def command_for(gsph, corpus, name, kind, extra, tmp):
     if kind == "camera":
         good = os.path.join(corpus, "helpers", "good.ply")
         return [gsph, "render", good, "-o", os.path.join(tmp, "out.png"), "--camera", path] + small + extra, "out.png"
+    if kind == "render_flags":
+        good = os.path.join(corpus, "helpers", "good.ply")
+        given = set(extra)
+        defaults = [] if "-o" in given else ["-o", os.path.join(tmp, "out.png")]
+        for flag in ("--width", "--height"):
+            if flag not in given:
+                defaults += [flag, "16"]
+        return [gsph, "render", good] + defaults + extra, "out.png"
     if kind == "resume":
         # A copy: a resume writes into its directory, and the corpus must stay as committed.
         copy = os.path.join(tmp, name)
@@ -41,9 +49,9 @@ def main():
             if line.startswith("#") or not line.strip():
                 continue
             name, kind, code, substring, *rest = line.rstrip("\n").split("\t")
-            extra = rest[0].split() if rest and rest[0] else []
             count += 1
             with tempfile.TemporaryDirectory() as tmp:
+                extra = rest[0].replace("{tmp}", tmp).split() if rest and rest[0] else []
                 argv, output = command_for(gsph, corpus, name, kind, extra, tmp)
                 try:
                     done = subprocess.run(argv, capture_output=True, text=True, timeout=120)
@@ -57,6 +65,8 @@ def main():
                     problems.append(f"stderr lacks {substring!r}")
                 if output and os.path.exists(os.path.join(tmp, output)):
                     problems.append(f"left an output {output} behind")
+                if kind == "render_flags" and os.listdir(tmp):
+                    problems.append(f"left {os.listdir(tmp)} behind")
                 if problems:
                     failures.append(f"{name} ({kind}): " + "; ".join(problems) +
                                     f"\n    stderr: {done.stderr.strip()[:400]}")

@@ -47,6 +47,18 @@ TEST(CaseSettings, UnknownKeyAndBadValuesAreInputErrors) {
   EXPECT_NE(error_of(nlohmann::json::array()).find("JSON object"), std::string::npos);
 }
 
+// A zero up vector has no direction to normalise: the orbit camera would render a blank frame.
+TEST(CaseSettings, ZeroOrbitUpIsAnInputError) {
+  auto with_up = [](double x, double y, double z) {
+    return nlohmann::json{{"render", {{"camera", {{"orbit", {{"up", {x, y, z}}}}}}}}};
+  };
+  const std::string zero = error_of(with_up(0, 0, 0));
+  EXPECT_NE(zero.find("test.json: \"render.camera.orbit.up\": expected a non-zero vector"),
+            std::string::npos) << zero;
+  EXPECT_NE(error_of(with_up(1e-200, 0, 0)).find("render.camera.orbit.up"), std::string::npos);
+  EXPECT_EQ(error_of(with_up(0, 0.5, 0)), "");
+}
+
 TEST(InitialState, BlockOfNSpacingsHoldsNParticlesPerAxisAtMassRho0Spacing3) {
   CaseSettings s;
   s.fluid.particle_radius_m = 0.005;

@@ -1,0 +1,94 @@
+// Pins what `gsph render` and `gsph fill` accept from the command line: every out-of-range flag
+// and every unusable output path is an InputError naming the flag and the accepted form
+// (docs/design.md#input-errors).
+#include <CLI/CLI.hpp>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/fill_command.h"
+#include "app/render_command.h"
+#include "core/errors.h"
+
+namespace gsph::app {
+namespace {
+
+const std::string kGoodPly = std::string(GSPH_SOURCE_DIR) + "/validation/data/bad/helpers/good.ply";
+
+std::string scratch_dir(const std::string& name) {
+  const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_output/command_inputs/" + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Parses `args` as main() does and runs the subcommand. Returns the InputError's message, "" when
+// the command succeeds, and "not an InputError: ..." for any other exception (exit 70).
+std::string command_error(std::vector<std::string> args) {
+  CLI::App cli;
+  RenderCommandOptions render;
+  FillCommandOptions fill;
+  add_render_command(cli, render);
+  add_fill_command(cli, fill);
+  args.insert(args.begin(), "gsph");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  try {
+    cli.parse(int(argv.size()), argv.data());
+    if (cli.got_subcommand("render")) run_render(render);
+    if (cli.got_subcommand("fill")) run_fill(fill);
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("not an InputError: ") + e.what();
+  }
+  return "";
+}
+
+TEST(RenderCommand, FlagsOutOfRangeNameTheFlagAndTheRange) {
+  const std::string png = scratch_dir("render_flags") + "/out.png";
+  const std::vector<std::string> small = {"render", kGoodPly, "-o", png, "--width", "16", "--height", "16"};
+  auto error_with = [&](std::vector<std::string> extra, std::vector<std::string> base) {
+    base.insert(base.end(), extra.begin(), extra.end());
+    return command_error(base);
+  };
+  const std::vector<std::string> plain = {"render", kGoodPly, "-o", png};
+  const struct {
+    std::vector<std::string> args;
+    bool small_image;
+    std::string expected;
+  } cases[] = {
+      {{"--width", "0", "--height", "16"}, false, "\"--width\": expected an integer in [1, 16384], got 0"},
+      {{"--width", "16", "--height", "0"}, false, "\"--height\": expected an integer in [1, 16384], got 0"},
+      {{"--fov", "0"}, true, "\"--fov\": expected a number in (0, 180), got 0"},
+      {{"--fov", "-10"}, true, "\"--fov\": expected a number in (0, 180), got -10"},
+      {{"--fov", "400"}, true, "\"--fov\": expected a number in (0, 180), got 400"},
+      {{"--elevation", "90"}, true, "\"--elevation\": expected a number in (-90, 90), got 90"},
+      {{"--azimuth", "nan"}, true, "\"--azimuth\": expected a finite number"},
+      {{"--radius", "-1"}, true, "\"--radius\": expected a number in (0, inf), got -1"},
+      {{"--radius", "0"}, true, "\"--radius\": expected a number in (0, inf), got 0"},
+      {{"--centre", "0", "inf", "0"}, true, "\"--centre\": expected three finite numbers X Y Z"},
+      {{"--up", "0", "0", "0"}, true, "\"--up\": expected a non-zero vector X Y Z"},
+      {{"--frame", "3"}, true, "\"--frame\": expected --frame only together with --camera"},
+  };
+  for (const auto& c : cases) {
+    std::filesystem::remove(png);
+    const std::string error = error_with(c.args, c.small_image ? small : plain);
+    EXPECT_NE(error.find(c.expected), std::string::npos) << c.args[0] << " " << c.args[1] << ": " << error;
+    EXPECT_FALSE(std::filesystem::exists(png)) << c.args[0];
+  }
+  // In range, the same flags render.
+  EXPECT_EQ(error_with({"--fov", "60", "--radius", "5", "--elevation", "-30"}, small), "");
+  EXPECT_TRUE(std::filesystem::exists(png));
+}
+
+TEST(RenderCommand, OutputMustBeAPng) {
+  const std::string dir = scratch_dir("render_output");
+  const std::string error = command_error({"render", kGoodPly, "-o", dir + "/out.jpg", "--width", "8",
+                                           "--height", "8"});
+  EXPECT_NE(error.find("\"-o\": expected a .png file"), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.jpg"));
+}
+
+}  // namespace
+}  // namespace gsph::app
