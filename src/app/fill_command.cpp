@@ -1,7 +1,11 @@
 #include "app/fill_command.h"
 
+#include <cctype>
 #include <cstdio>
+#include <filesystem>
+#include <system_error>
 
+#include "core/errors.h"
 #include "io/case_reader.h"
 #include "io/ply_convert.h"
 #include "io/ply_reader.h"
@@ -19,7 +23,29 @@ CLI::App* add_fill_command(CLI::App& cli, FillCommandOptions& o) {
   return command;
 }
 
+namespace {
+
+// The output must be a new .ply: writing over the input would lose the trained scene, and a PLY
+// under another extension would mislead whatever opens it.
+void check_fill_output(const FillCommandOptions& options) {
+  namespace fs = std::filesystem;
+  std::string extension = fs::path(options.output_ply).extension().string();
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".ply") throw InputError("", "-o", "a .ply file", options.output_ply);
+  std::error_code input_error, output_error, error;
+  const fs::path input = fs::weakly_canonical(options.input_ply, input_error);
+  const fs::path output = fs::weakly_canonical(options.output_ply, output_error);
+  const bool same_path = !input_error && !output_error && input == output;
+  const bool same_file = fs::exists(options.output_ply, error) &&
+                         fs::equivalent(options.input_ply, options.output_ply, error);
+  if (same_path || same_file)
+    throw InputError("", "-o", "an output path other than the input", options.output_ply);
+}
+
+}  // namespace
+
 int run_fill(const FillCommandOptions& options) {
+  check_fill_output(options);
   FillCommandSettings settings;
   if (!options.overrides.empty()) {
     nlohmann::json json = io::write_settings(settings);

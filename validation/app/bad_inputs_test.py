@@ -33,6 +33,13 @@ def command_for(gsph, corpus, name, kind, extra, tmp):
             if flag not in given:
                 defaults += [flag, "16"]
         return [gsph, "render", good] + defaults + extra, "out.png"
+    if kind == "fill_flags":
+        return [gsph, "fill", os.path.join(corpus, "helpers", "good.ply")] + extra, "out.ply"
+    if kind == "fill_onto_input":
+        # A copy: the command must refuse to write over it, and the corpus must stay as committed.
+        copy = os.path.join(tmp, "scene.ply")
+        shutil.copyfile(os.path.join(corpus, "helpers", "good.ply"), copy)
+        return [gsph, "fill", copy, "-o", copy], None
     if kind == "resume":
         # A copy: a resume writes into its directory, and the corpus must stay as committed.
         copy = os.path.join(tmp, name)
@@ -65,8 +72,13 @@ def main():
                     problems.append(f"stderr lacks {substring!r}")
                 if output and os.path.exists(os.path.join(tmp, output)):
                     problems.append(f"left an output {output} behind")
-                if kind == "render_flags" and os.listdir(tmp):
+                if kind in ("render_flags", "fill_flags") and os.listdir(tmp):
                     problems.append(f"left {os.listdir(tmp)} behind")
+                if kind == "fill_onto_input":
+                    with open(os.path.join(tmp, "scene.ply"), "rb") as copy, \
+                            open(os.path.join(corpus, "helpers", "good.ply"), "rb") as good:
+                        if copy.read() != good.read():
+                            problems.append("overwrote its input")
                 if problems:
                     failures.append(f"{name} ({kind}): " + "; ".join(problems) +
                                     f"\n    stderr: {done.stderr.strip()[:400]}")

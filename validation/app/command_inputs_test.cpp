@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "app/fill_command.h"
 #include "app/render_command.h"
@@ -20,6 +22,11 @@ std::string scratch_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // Parses `args` as main() does and runs the subcommand. Returns the InputError's message, "" when
@@ -88,6 +95,27 @@ TEST(RenderCommand, OutputMustBeAPng) {
                                            "--height", "8"});
   EXPECT_NE(error.find("\"-o\": expected a .png file"), std::string::npos) << error;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.jpg"));
+}
+
+TEST(FillCommand, OutputMustNotBeTheInput) {
+  const std::string dir = scratch_dir("fill_self");
+  std::filesystem::create_directories(dir + "/sub");
+  const std::string input = dir + "/scene.ply";
+  std::filesystem::copy_file(kGoodPly, input);
+  const std::string before = read_bytes(input);
+  for (const std::string& output : {input, dir + "/sub/../scene.ply"}) {
+    const std::string error = command_error({"fill", input, "-o", output});
+    EXPECT_NE(error.find("\"-o\": expected an output path other than the input"), std::string::npos)
+        << error;
+  }
+  EXPECT_EQ(read_bytes(input), before);
+}
+
+TEST(FillCommand, OutputMustBeAPly) {
+  const std::string dir = scratch_dir("fill_extension");
+  const std::string error = command_error({"fill", kGoodPly, "-o", dir + "/out.png"});
+  EXPECT_NE(error.find("\"-o\": expected a .ply file"), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.png"));
 }
 
 }  // namespace

@@ -191,8 +191,8 @@ transforms("transforms_invalid_json.json", '{"camera_angle_x": 0.69, "frames": [
 case("case_orbit_up_zero.json", lambda c: c.update(render={"camera": {"orbit": {"up": [0, 0, 0]}}}),
      "\"render.camera.orbit.up\": expected a non-zero vector")
 
-# Command-line flags of `gsph render` on helpers/good.ply (the first column names the entry; {tmp}
-# is the test's scratch directory): values out of range and outputs not to write.
+# Command-line flags of `gsph render` / `gsph fill` on helpers/good.ply (the first column names the
+# entry; {tmp} is the test's scratch directory): values out of range and outputs not to write.
 for label, command, args, substring in [
         ("flag_width_zero", "render_flags", "--width 0", "\"--width\": expected an integer in [1, 16384]"),
         ("flag_height_zero", "render_flags", "--height 0", "\"--height\": expected an integer in [1, 16384]"),
@@ -201,7 +201,9 @@ for label, command, args, substring in [
         ("flag_fov_too_wide", "render_flags", "--fov 400", "\"--fov\": expected a number in (0, 180)"),
         ("flag_radius_negative", "render_flags", "--radius -1", "\"--radius\": expected a number in (0, inf)"),
         ("flag_frame_without_camera", "render_flags", "--frame 3", "\"--frame\": expected --frame only together with --camera"),
-        ("flag_render_output_not_png", "render_flags", "-o {tmp}/out.jpg", "\"-o\": expected a .png file")]:
+        ("flag_render_output_not_png", "render_flags", "-o {tmp}/out.jpg", "\"-o\": expected a .png file"),
+        ("flag_fill_output_not_ply", "fill_flags", "-o {tmp}/out.png", "\"-o\": expected a .ply file"),
+        ("flag_fill_output_is_input", "fill_onto_input", "", "\"-o\": expected an output path other than the input")]:
     rows.append((label, command, 2, substring, args))
 
 put("text_run.h5", "this is a text file, not an archive\n", "info", "not an HDF5 file")
