@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "core/errors.h"
+#include "gaussian/sh_rotation.h"
 #include "io/case_reader.h"
 #include "io/ply_convert.h"
 #include "io/ply_reader.h"
@@ -82,6 +83,8 @@ int run_fill(const FillCommandOptions& options) {
                  relaxed.steps, relaxed.initial_compression_percent,
                  relaxed.final_compression_percent, relaxed.max_displacement_m);
   }
+  // A .ply stores no deformation: the scene rotation prepare_scene put there goes into the SH.
+  gaussian::bake_deformation_rotation_into_sh(out);
   io::write_particles_ply(options.output_ply, out);
   std::fprintf(stderr, "wrote %zu Gaussians to %s\n", out.size(), options.output_ply.c_str());
   return 0;

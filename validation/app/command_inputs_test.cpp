@@ -1,16 +1,23 @@
 // Pins what `gsph render` and `gsph fill` accept from the command line: every out-of-range flag
 // and every unusable output path is an InputError naming the flag and the accepted form
-// (docs/design.md#input-errors).
+// (docs/design.md#input-errors), and `fill` with a scene rotation writes SH that turn with it.
 #include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 
 #include "app/fill_command.h"
 #include "app/render_command.h"
 #include "core/errors.h"
+#include "gaussian/spherical_harmonics.h"
+#include "io/ply_convert.h"
+#include "io/ply_reader.h"
+#include "io/ply_writer.h"
+#include "validation/io/ply_test_cloud.h"
 
 namespace gsph::app {
 namespace {
@@ -116,6 +123,45 @@ TEST(FillCommand, OutputMustBeAPly) {
   const std::string error = command_error({"fill", kGoodPly, "-o", dir + "/out.png"});
   EXPECT_NE(error.find("\"-o\": expected a .ply file"), std::string::npos) << error;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.png"));
+}
+
+// The filled file is a static 3DGS scene: its view-dependent colour along d must be the input's
+// along R^T d, R the scene rotation, as the renderer shows the turned scene during a run.
+TEST(FillCommand, RotationTurnsTheShWithTheScene) {
+  const std::string dir = scratch_dir("fill_rotation");
+  const io::GaussianCloud cloud = io::testing::random_cloud(24, 3, false, 5);
+  io::write_ply(dir + "/in.ply", cloud);
+  ASSERT_EQ(command_error({"fill", dir + "/in.ply", "-o", dir + "/out.ply", "--set", "prepare.min_opacity=0",
+                           "--set", "prepare.normalize=false", "--set", "prepare.rotation_axis=[1,2,3]",
+                           "--set", "prepare.rotation_angle_deg=70", "--set", "filling.mode=none",
+                           "--set", "filling.subsampling=none"}),
+            "");
+  const ParticleSet in = io::to_particle_set(cloud);
+  const ParticleSet out = io::to_particle_set(io::read_ply(dir + "/out.ply").cloud);
+  ASSERT_EQ(out.size(), in.size());
+  const Mat3 rotation =
+      Eigen::AngleAxisd(70 * std::numbers::pi / 180, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const int k = in.sh_coefficients_per_channel();
+  double max_difference = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    std::size_t source = 0;  // the input Gaussian that went to out[i]
+    for (std::size_t j = 0; j < in.size(); ++j)
+      if ((rotation * in.position_m[j] - out.position_m[i]).norm() <
+          (rotation * in.position_m[source] - out.position_m[i]).norm())
+        source = j;
+    ASSERT_LT((rotation * in.position_m[source] - out.position_m[i]).norm(), 1e-4);
+    for (int s = 0; s < 32; ++s) {  // directions spread over the sphere (golden spiral)
+      const double z = 1 - (2 * s + 1) / 32.0, phi = 2.399963229728653 * s;
+      const Vec3 d(std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z);
+      const Eigen::Vector3f shown = gaussian::sh_to_color(3, &out.sh_coefficients[i * k * 3], d);
+      const Eigen::Vector3f expected =
+          gaussian::sh_to_color(3, &in.sh_coefficients[source * k * 3], Vec3(rotation.transpose() * d));
+      max_difference = std::max(max_difference, double((shown - expected).cwiseAbs().maxCoeff()));
+    }
+  }
+  // The coefficients are stored as float: a few float ulps of colours of order 1 (3.6e-7 here;
+  // 1.5 with the SH written unturned).
+  EXPECT_LT(max_difference, 2e-6);
 }
 
 }  // namespace

@@ -75,5 +75,42 @@ TEST(ShRotation, LobeAlongXIsSeenAlongYAfterQuarterTurnAboutZ) {
   EXPECT_EQ(sh_to_color_with_flow(1, coeffs, Mat3::Identity(), y), side);
 }
 
+// Baking F's rotation into the SH shows, without F, the colour the renderer shows with it: for
+// every degree, random coefficients and deformations (rotation times stretch), along directions
+// over the whole sphere.
+TEST(ShRotation, BakedShShowTheColourOfTheFlowFrame) {
+  std::mt19937 rng(8);
+  std::normal_distribution<double> n(0, 1);
+  std::uniform_real_distribution<float> u(-1, 1);
+  for (int degree = 0; degree <= 3; ++degree) {
+    ParticleSet p;
+    p.sh_degree = degree;
+    p.resize(6);
+    p.deformation.assign(p.size(), Mat3::Identity());
+    for (float& c : p.sh_coefficients) c = u(rng);
+    for (Mat3& f : p.deformation) {
+      const Mat3 r = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+      f = r * Vec3(0.7, 1.0, 1.6).asDiagonal();
+    }
+    const ParticleSet flow = p;
+    bake_deformation_rotation_into_sh(p);
+    EXPECT_TRUE(p.deformation.empty());
+    const std::size_t block = 3 * std::size_t(p.sh_coefficients_per_channel());
+    double max_difference = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      EXPECT_EQ(p.sh_coefficients[i * block], flow.sh_coefficients[i * block]);  // DC untouched
+      for (int s = 0; s < 50; ++s) {
+        const Vec3 d = Vec3(n(rng), n(rng), n(rng)).normalized();
+        const Eigen::Vector3f baked = sh_to_color(degree, &p.sh_coefficients[i * block], d);
+        const Eigen::Vector3f with_flow =
+            sh_to_color_with_flow(degree, &flow.sh_coefficients[i * block], flow.deformation[i], d);
+        max_difference = std::max(max_difference, double((baked - with_flow).cwiseAbs().maxCoeff()));
+      }
+    }
+    // Float coefficients of order 1 summed over 16 basis terms: a few 1e-7.
+    EXPECT_LT(max_difference, 2e-6) << "degree " << degree;
+  }
+}
+
 }  // namespace
 }  // namespace gsph::gaussian
