@@ -63,11 +63,6 @@ void apply_sh_rotation_matrix(int degree, const Eigen::MatrixXd& m, float* coeff
 
 }  // namespace
 
-void rotate_sh_coefficients(int degree, float* coeffs, const Mat3& rotation) {
-  if (degree == 0) return;
-  apply_sh_rotation_matrix(degree, sh_rotation_matrix(degree, rotation), coeffs);
-}
-
 void bake_deformation_rotation_into_sh(ParticleSet& particles) {
   if (particles.deformation.empty()) return;
   if (particles.sh_degree >= 1) {

@@ -23,15 +23,10 @@ Vec3 rest_frame_direction(const Mat3& deformation, const Vec3& unit_direction);
 Eigen::Vector3f sh_to_color_with_flow(int degree, const float* coeffs, const Mat3& deformation,
                                       const Vec3& unit_direction);
 
-// Turns the SH of one Gaussian by `rotation` R in place: afterwards its colour along every d is
-// what it was along R^T d (the colour sh_to_color_with_flow shows for F = R), so that a file
-// without a deformation shows the turned Gaussian. `coeffs` is [(degree+1)^2][3] (ParticleSet
-// layout); each band turns within itself and the DC term stays as it is.
-void rotate_sh_coefficients(int degree, float* coeffs, const Mat3& rotation);
-
-// Writes the rotation of every Gaussian's deformation into its SH (rotate_sh_coefficients with
-// rotation_of_deformation) and clears the deformation: the set then shows the same colours to
-// a renderer or a file that knows no deformation. No deformation: nothing to do.
+// Writes the rotation R of every Gaussian's deformation (rotation_of_deformation) into its SH and
+// clears the deformation: afterwards the colour along every d is what sh_to_color_with_flow
+// showed (the old SH along R^T d), to a renderer or a file that knows no deformation. Each SH band
+// turns within itself; the DC term stays as it is. No deformation: nothing to do.
 void bake_deformation_rotation_into_sh(ParticleSet& particles);
 
 }  // namespace gsph::gaussian
