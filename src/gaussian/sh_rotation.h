@@ -4,6 +4,7 @@
 #pragma once
 #include <Eigen/Dense>
 
+#include "core/particle_set.h"
 #include "core/types.h"
 
 namespace gsph::gaussian {
@@ -21,5 +22,11 @@ Vec3 rest_frame_direction(const Mat3& deformation, const Vec3& unit_direction);
 // `unit_direction` points from the camera centre to the Gaussian. F = identity gives sh_to_color.
 Eigen::Vector3f sh_to_color_with_flow(int degree, const float* coeffs, const Mat3& deformation,
                                       const Vec3& unit_direction);
+
+// Writes the rotation R of every Gaussian's deformation (rotation_of_deformation) into its SH and
+// clears the deformation: afterwards the colour along every d is what sh_to_color_with_flow
+// showed (the old SH along R^T d), to a renderer or a file that knows no deformation. Each SH band
+// turns within itself; the DC term stays as it is. No deformation: nothing to do.
+void bake_deformation_rotation_into_sh(ParticleSet& particles);
 
 }  // namespace gsph::gaussian

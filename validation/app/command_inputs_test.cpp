@@ -1,0 +1,168 @@
+// Pins what `gsph render` and `gsph fill` accept from the command line: every out-of-range flag
+// and every unusable output path is an InputError naming the flag and the accepted form
+// (docs/design.md#input-errors), and `fill` with a scene rotation writes SH that turn with it.
+#include <CLI/CLI.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <numbers>
+
+#include "app/fill_command.h"
+#include "app/render_command.h"
+#include "core/errors.h"
+#include "gaussian/spherical_harmonics.h"
+#include "io/ply_convert.h"
+#include "io/ply_reader.h"
+#include "io/ply_writer.h"
+#include "validation/io/ply_test_cloud.h"
+
+namespace gsph::app {
+namespace {
+
+const std::string kGoodPly = std::string(GSPH_SOURCE_DIR) + "/validation/data/bad/helpers/good.ply";
+
+std::string scratch_dir(const std::string& name) {
+  const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_output/command_inputs/" + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Parses `args` as main() does and runs the subcommand. Returns the InputError's message, "" when
+// the command succeeds, and "not an InputError: ..." for any other exception (exit 70).
+std::string command_error(std::vector<std::string> args) {
+  CLI::App cli;
+  RenderCommandOptions render;
+  FillCommandOptions fill;
+  add_render_command(cli, render);
+  add_fill_command(cli, fill);
+  args.insert(args.begin(), "gsph");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  try {
+    cli.parse(int(argv.size()), argv.data());
+    if (cli.got_subcommand("render")) run_render(render);
+    if (cli.got_subcommand("fill")) run_fill(fill);
+  } catch (const InputError& e) {
+    return e.what();
+  } catch (const std::exception& e) {
+    return std::string("not an InputError: ") + e.what();
+  }
+  return "";
+}
+
+TEST(RenderCommand, FlagsOutOfRangeNameTheFlagAndTheRange) {
+  const std::string png = scratch_dir("render_flags") + "/out.png";
+  const std::vector<std::string> small = {"render", kGoodPly, "-o", png, "--width", "16", "--height", "16"};
+  auto error_with = [&](std::vector<std::string> extra, std::vector<std::string> base) {
+    base.insert(base.end(), extra.begin(), extra.end());
+    return command_error(base);
+  };
+  const std::vector<std::string> plain = {"render", kGoodPly, "-o", png};
+  const struct {
+    std::vector<std::string> args;
+    bool small_image;
+    std::string expected;
+  } cases[] = {
+      {{"--width", "0", "--height", "16"}, false, "\"--width\": expected an integer in [1, 16384], got 0"},
+      {{"--width", "16", "--height", "0"}, false, "\"--height\": expected an integer in [1, 16384], got 0"},
+      {{"--fov", "0"}, true, "\"--fov\": expected a number in (0, 180), got 0"},
+      {{"--fov", "-10"}, true, "\"--fov\": expected a number in (0, 180), got -10"},
+      {{"--fov", "400"}, true, "\"--fov\": expected a number in (0, 180), got 400"},
+      {{"--elevation", "90"}, true, "\"--elevation\": expected a number in (-90, 90), got 90"},
+      {{"--azimuth", "nan"}, true, "\"--azimuth\": expected a finite number"},
+      {{"--radius", "-1"}, true, "\"--radius\": expected a number in (0, inf), got -1"},
+      {{"--radius", "0"}, true, "\"--radius\": expected a number in (0, inf), got 0"},
+      {{"--centre", "0", "inf", "0"}, true, "\"--centre\": expected three finite numbers X Y Z"},
+      {{"--up", "0", "0", "0"}, true, "\"--up\": expected a non-zero vector X Y Z"},
+      {{"--frame", "3"}, true, "\"--frame\": expected --frame only together with --camera"},
+  };
+  for (const auto& c : cases) {
+    std::filesystem::remove(png);
+    const std::string error = error_with(c.args, c.small_image ? small : plain);
+    EXPECT_NE(error.find(c.expected), std::string::npos) << c.args[0] << " " << c.args[1] << ": " << error;
+    EXPECT_FALSE(std::filesystem::exists(png)) << c.args[0];
+  }
+  // In range, the same flags render.
+  EXPECT_EQ(error_with({"--fov", "60", "--radius", "5", "--elevation", "-30"}, small), "");
+  EXPECT_TRUE(std::filesystem::exists(png));
+}
+
+TEST(RenderCommand, OutputMustBeAPng) {
+  const std::string dir = scratch_dir("render_output");
+  const std::string error = command_error({"render", kGoodPly, "-o", dir + "/out.jpg", "--width", "8",
+                                           "--height", "8"});
+  EXPECT_NE(error.find("\"-o\": expected a .png file"), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.jpg"));
+}
+
+TEST(FillCommand, OutputMustNotBeTheInput) {
+  const std::string dir = scratch_dir("fill_self");
+  std::filesystem::create_directories(dir + "/sub");
+  const std::string input = dir + "/scene.ply";
+  std::filesystem::copy_file(kGoodPly, input);
+  const std::string before = read_bytes(input);
+  for (const std::string& output : {input, dir + "/sub/../scene.ply"}) {
+    const std::string error = command_error({"fill", input, "-o", output});
+    EXPECT_NE(error.find("\"-o\": expected an output path other than the input"), std::string::npos)
+        << error;
+  }
+  EXPECT_EQ(read_bytes(input), before);
+}
+
+TEST(FillCommand, OutputMustBeAPly) {
+  const std::string dir = scratch_dir("fill_extension");
+  const std::string error = command_error({"fill", kGoodPly, "-o", dir + "/out.png"});
+  EXPECT_NE(error.find("\"-o\": expected a .ply file"), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.png"));
+}
+
+// The filled file is a static 3DGS scene: its view-dependent colour along d must be the input's
+// along R^T d, R the scene rotation, as the renderer shows the turned scene during a run.
+TEST(FillCommand, RotationTurnsTheShWithTheScene) {
+  const std::string dir = scratch_dir("fill_rotation");
+  const io::GaussianCloud cloud = io::testing::random_cloud(24, 3, false, 5);
+  io::write_ply(dir + "/in.ply", cloud);
+  ASSERT_EQ(command_error({"fill", dir + "/in.ply", "-o", dir + "/out.ply", "--set", "prepare.min_opacity=0",
+                           "--set", "prepare.normalize=false", "--set", "prepare.rotation_axis=[1,2,3]",
+                           "--set", "prepare.rotation_angle_deg=70", "--set", "filling.mode=none",
+                           "--set", "filling.subsampling=none"}),
+            "");
+  const ParticleSet in = io::to_particle_set(cloud);
+  const ParticleSet out = io::to_particle_set(io::read_ply(dir + "/out.ply").cloud);
+  ASSERT_EQ(out.size(), in.size());
+  const Mat3 rotation =
+      Eigen::AngleAxisd(70 * std::numbers::pi / 180, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const int k = in.sh_coefficients_per_channel();
+  double max_difference = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    std::size_t source = 0;  // the input Gaussian that went to out[i]
+    for (std::size_t j = 0; j < in.size(); ++j)
+      if ((rotation * in.position_m[j] - out.position_m[i]).norm() <
+          (rotation * in.position_m[source] - out.position_m[i]).norm())
+        source = j;
+    ASSERT_LT((rotation * in.position_m[source] - out.position_m[i]).norm(), 1e-4);
+    for (int s = 0; s < 32; ++s) {  // directions spread over the sphere (golden spiral)
+      const double z = 1 - (2 * s + 1) / 32.0, phi = 2.399963229728653 * s;
+      const Vec3 d(std::sqrt(1 - z * z) * std::cos(phi), std::sqrt(1 - z * z) * std::sin(phi), z);
+      const Eigen::Vector3f shown = gaussian::sh_to_color(3, &out.sh_coefficients[i * k * 3], d);
+      const Eigen::Vector3f expected =
+          gaussian::sh_to_color(3, &in.sh_coefficients[source * k * 3], Vec3(rotation.transpose() * d));
+      max_difference = std::max(max_difference, double((shown - expected).cwiseAbs().maxCoeff()));
+    }
+  }
+  // The coefficients are stored as float: a few float ulps of colours of order 1 (3.6e-7 here;
+  // 1.5 with the SH written unturned).
+  EXPECT_LT(max_difference, 2e-6);
+}
+
+}  // namespace
+}  // namespace gsph::app
