@@ -54,6 +54,10 @@ def main(path, markdown_dir):
                     m["name"], shown, limit_text(m), verdict_text(m),
                     m["source"].replace("|", "\\|")))
             lines.append("")
+            for note in case.get("notes", []):
+                lines.append("- note: %s" % note.replace("|", "\\|"))
+            if case.get("notes"):
+                lines.append("")
             for figure in CASE_FIGURES.get(case["case"], []):
                 if figure not in shown_figures and os.path.exists(os.path.join(markdown_dir, figure)):
                     shown_figures.add(figure)

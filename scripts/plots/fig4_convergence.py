@@ -72,7 +72,7 @@ def main():
     axes.xaxis.set_major_locator(MaxNLocator(integer=True))
     axes.set_xlabel("iteration")
     axes.set_ylabel("error (% of rest density)")
-    axes.set_title("Solver convergence at frame 120")
+    axes.set_title("Solver convergence at frame 120 (both solves started from zero pressure)")
     axes.grid(True, which="both", alpha=0.3)
     axes.legend(fontsize=8)
     save(figure, os.path.join(args.out_dir, "fig4_convergence.png"))

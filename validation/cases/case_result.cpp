@@ -74,8 +74,9 @@ std::string to_json_line(const CaseResult& result) {
     if (m.comparison == Comparison::near && !m.report_only) row["target"] = m.target;
     metrics.push_back(row);
   }
-  return nlohmann::json{{"case", result.name}, {"passed", result.passed()}, {"metrics", metrics}}
-      .dump();
+  nlohmann::json line{{"case", result.name}, {"passed", result.passed()}, {"metrics", metrics}};
+  if (!result.notes.empty()) line["notes"] = result.notes;
+  return line.dump();
 }
 
 std::string to_text(const CaseResult& result) {

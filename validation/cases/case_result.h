@@ -51,7 +51,7 @@ struct CaseEntry {
 const std::vector<CaseEntry>& all_cases();
 
 // One JSON object on one line: {"case", "passed", "metrics": [{"name","value","limit","passed","source"}]};
-// a reported row has "limit": null and "passed": null.
+// a reported row has "limit": null and "passed": null; "notes" (when there are any) lists the notes.
 std::string to_json_line(const CaseResult& result);
 // Human-readable table: "metric  measured  limit  pass  source" per line.
 std::string to_text(const CaseResult& result);

@@ -49,6 +49,17 @@ TEST(CaseResult, FailingCheckFailsTheCaseWhateverTheReportedRows) {
   EXPECT_TRUE(r.passed());  // a NaN in a reported row is shown, not judged
 }
 
+TEST(CaseResult, NotesReachTheJson) {
+  CaseResult r;
+  r.name = "x";
+  r.at_least("ran_to_its_end", 0, 1, "did not diverge");
+  r.notes.push_back("step 4: the density solve diverged");
+  const nlohmann::json j = nlohmann::json::parse(to_json_line(r));
+  ASSERT_EQ(j["notes"].size(), 1u);
+  EXPECT_EQ(j["notes"][0], "step 4: the density solve diverged");
+  EXPECT_EQ(j["passed"], false);
+}
+
 TEST(CaseResult, NanFailsACheck) {
   CaseResult r;
   r.at_most("checked", std::nan(""), 2.0, "a limit");
