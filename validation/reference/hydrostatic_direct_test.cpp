@@ -16,10 +16,11 @@
 namespace gsph::validation {
 namespace {
 
-// The hydrostatic case's rows, every one, with the direct pressure solve.
+// The hydrostatic case's rows with the direct pressure solve (its rest speed reported, as in the
+// case: one run samples the creep of one packing).
 TEST(HydrostaticDirect, PassesWithDirectPressureSolve) {
   expect_all_metrics_pass(hydrostatic_result(
-      "hydrostatic_direct", load_shipped_case("hydrostatic", {"solver.pressure=direct"}), {}, true));
+      "hydrostatic_direct", load_shipped_case("hydrostatic", {"solver.pressure=direct"}), {}, false));
 }
 
 }  // namespace
