@@ -22,10 +22,11 @@ inline void expect_all_metrics_pass(const CaseResult& result) {
   const bool has_check = std::any_of(result.metrics.begin(), result.metrics.end(),
                                      [](const Metric& m) { return m.is_check(); });
   ASSERT_TRUE(has_check) << result.name << " produced no check";
-  for (const Metric& m : result.metrics)
-    if (m.is_check())
-      EXPECT_TRUE(m.passed()) << result.name << ": " << m.name << " = " << m.value
-                              << " violates its limit " << m.limit << " (" << m.source << ")";
+  for (const Metric& m : result.metrics) {
+    if (!m.is_check()) continue;
+    EXPECT_TRUE(m.passed()) << result.name << ": " << m.name << " = " << m.value
+                            << " violates its limit " << m.limit << " (" << m.source << ")";
+  }
 }
 
 }  // namespace gsph::validation
