@@ -22,6 +22,13 @@ void require_ordered_box(const std::string& file, const std::string& key, const 
                    format_vec3(lo) + " .. " + format_vec3(hi));
 }
 
+void require_iteration_range(const std::string& file, const std::string& section,
+                             const sph::JacobiSolveSettings& solve) {
+  if (solve.min_iterations <= solve.max_iterations) return;
+  throw InputError(file, section + ".min_iterations", "a value <= max_iterations",
+                   std::to_string(solve.min_iterations));
+}
+
 }  // namespace
 
 CaseSettings read_case(const nlohmann::json& root, const std::string& file) {
@@ -64,12 +71,8 @@ CaseSettings read_case(const nlohmann::json& root, const std::string& file) {
   if (t.min_dt_s > t.max_dt_s)
     throw InputError(file, "time.min_dt_s", "a value <= time.max_dt_s = " + std::to_string(t.max_dt_s),
                      std::to_string(t.min_dt_s));
-  if (s.solver.density.min_iterations > s.solver.density.max_iterations)
-    throw InputError(file, "solver.density.min_iterations", "a value <= max_iterations",
-                     std::to_string(s.solver.density.min_iterations));
-  if (s.solver.divergence.min_iterations > s.solver.divergence.max_iterations)
-    throw InputError(file, "solver.divergence.min_iterations", "a value <= max_iterations",
-                     std::to_string(s.solver.divergence.min_iterations));
+  require_iteration_range(file, "solver.density", s.solver.density);
+  require_iteration_range(file, "solver.divergence", s.solver.divergence);
   return s;
 }
 

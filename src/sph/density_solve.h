@@ -6,6 +6,7 @@
 #include "core/particle_set.h"
 #include "core/settings_fields.h"
 #include "sph/divergence_solve.h"
+#include "sph/jacobi_update.h"
 #include "sph/pair_kernels.h"
 #include "sph/solve_report.h"
 
@@ -24,15 +25,9 @@ namespace gsph::sph {
 // (cases/hydrostatic.json, 1.5 s): projected omega = 0.5 leaves it sloshing (rms speed 0.031 m/s
 // at the end, mean density swinging by 0.9 %), projected omega = 0.7 and 1 explode in the first
 // steps, compression-only omega = 1 with a 0.5 warm start ends at rms 0.0055 m/s.
-struct DensitySolveSettings {
+struct DensitySolveSettings : JacobiSolveSettings {
   double max_density_error_percent = 0.01;  // average, of rho0: SPlisHSPlasH's default and the
                                             // paper's "termination < 1e-2" (percent)
-  int min_iterations = 2;    // SPlisHSPlasH default (BK17 Algorithm 3: "l < 2")
-  int max_iterations = 100;  // SPlisHSPlasH default
-  double warm_start_factor = 0.5;  // of last step's stiffness sum (BK17 Sec. 4.3 and the reference
-                                   // implementation's 0.5); 0 = off
-  double relaxation = 1.0;  // Jacobi weight omega on each iteration's stiffness, see below
-  JacobiUpdate update = JacobiUpdate::compression_only;
   // The reference implementation warm-starts only particles compressed before the warm start. On
   // a resting column that error is last step's residual, positive on about half of the particles,
   // so half start at 0.5 of their pressure and their neighbours at 0; the compression-only update
@@ -51,16 +46,10 @@ template <class V>
 void visit_fields(V& v, DensitySolveSettings& s) {
   v.number("max_density_error_percent", s.max_density_error_percent, Range::open_closed(0, 100),
            "% of rho0, average over particles");
-  v.integer("min_iterations", s.min_iterations, Range::closed(0, 1e6), "iterations");
-  v.integer("max_iterations", s.max_iterations, Range::closed(1, 1e6), "iterations");
-  v.number("warm_start_factor", s.warm_start_factor, Range::closed(0, 1), "of last step's sum");
-  v.number("relaxation", s.relaxation, Range::open_closed(0, 1), "Jacobi weight omega");
+  visit_fields(v, static_cast<JacobiSolveSettings&>(s));
   v.choice("warm_start_particles", s.warm_start_particles,
            {{"all", WarmStartParticles::all}, {"compressed", WarmStartParticles::compressed}},
            "which particles the warm start applies to (sph/jacobi_update.h)");
-  v.choice("update", s.update,
-           {{"compression_only", JacobiUpdate::compression_only}, {"projected", JacobiUpdate::projected}},
-           "stiffness update rule (sph/jacobi_update.h)");
 }
 
 // Reads x, v (the predicted v*), m, rho, factor and particles.kappa_density (last step's stiffness

@@ -12,20 +12,16 @@
 
 namespace gsph::sph {
 
-struct DivergenceSolveSettings {
+struct DivergenceSolveSettings : JacobiSolveSettings {
+  // SPlisHSPlasH's divergence loop runs at least once (the density solve's at least twice).
+  DivergenceSolveSettings() : JacobiSolveSettings{.min_iterations = 1} {}
+
   bool enabled = true;
   double max_divergence_error_percent = 0.1;  // average, of rho0 per step: SPlisHSPlasH's default;
                                               // the paper's runs use 0.01 ("< 1e-2")
-  int min_iterations = 1;    // SPlisHSPlasH's divergence loop runs at least once
-  int max_iterations = 100;  // SPlisHSPlasH default
-  // Multiplies the last step's accumulated stiffness before it is applied as the initial guess
-  // (the reference implementation uses 0.5 of it, on compressing particles); 0 switches it off.
-  double warm_start_factor = 0.5;
   // Particles with fewer neighbours (fluid + boundary) get no divergence source: near-isolated
   // particles at a splash have no meaningful divergence (SPlisHSPlasH uses 20 in 3D).
   int min_neighbors = 20;
-  double relaxation = 1.0;  // Jacobi weight omega, as for the density solve (density_solve.h)
-  JacobiUpdate update = JacobiUpdate::compression_only;
 };
 
 template <class V>
@@ -33,14 +29,8 @@ void visit_fields(V& v, DivergenceSolveSettings& s) {
   v.boolean("enabled", s.enabled, "run the divergence-free solve");
   v.number("max_divergence_error_percent", s.max_divergence_error_percent,
            Range::open_closed(0, 100), "% of rho0 per time step, average");
-  v.integer("min_iterations", s.min_iterations, Range::closed(0, 1e6), "iterations");
-  v.integer("max_iterations", s.max_iterations, Range::closed(1, 1e6), "iterations");
-  v.number("warm_start_factor", s.warm_start_factor, Range::closed(0, 1), "of last step's sum");
+  visit_fields(v, static_cast<JacobiSolveSettings&>(s));
   v.integer("min_neighbors", s.min_neighbors, Range::closed(0, 1000), "neighbours");
-  v.number("relaxation", s.relaxation, Range::open_closed(0, 1), "Jacobi weight omega");
-  v.choice("update", s.update,
-           {{"compression_only", JacobiUpdate::compression_only}, {"projected", JacobiUpdate::projected}},
-           "stiffness update rule (sph/jacobi_update.h)");
 }
 
 // Per-particle work arrays of a solve, kept between steps to avoid reallocation.

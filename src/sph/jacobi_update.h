@@ -2,6 +2,8 @@
 #pragma once
 #include <algorithm>
 
+#include "core/settings_fields.h"
+
 namespace gsph::sph {
 
 enum class JacobiUpdate {
@@ -32,6 +34,30 @@ enum class WarmStartParticles {
 // Whether last step's stiffness is reused as the warm start of a particle with error e_i.
 inline bool warm_starts(JacobiUpdate update, WarmStartParticles particles, double e_i) {
   return update != JacobiUpdate::compression_only || particles == WarmStartParticles::all || e_i > 0;
+}
+
+// The iteration keys both solves share (their tolerances differ in meaning and key: an error in
+// the density solve, a rate times dt in the divergence solve). The solves derive from it, so
+// their keys stay flat in the case file ("solver.density.max_iterations").
+struct JacobiSolveSettings {
+  int min_iterations = 2;    // SPlisHSPlasH default (BK17 Algorithm 3: "l < 2"); 1 in the
+                             // divergence solve (divergence_solve.h)
+  int max_iterations = 100;  // SPlisHSPlasH default
+  double warm_start_factor = 0.5;  // of last step's stiffness sum (BK17 Sec. 4.3 and the reference
+                                   // implementation's 0.5); 0 = off
+  double relaxation = 1.0;  // Jacobi weight omega on each iteration's stiffness (density_solve.h)
+  JacobiUpdate update = JacobiUpdate::compression_only;
+};
+
+template <class V>
+void visit_fields(V& v, JacobiSolveSettings& s) {
+  v.integer("min_iterations", s.min_iterations, Range::closed(0, 1e6), "iterations");
+  v.integer("max_iterations", s.max_iterations, Range::closed(1, 1e6), "iterations");
+  v.number("warm_start_factor", s.warm_start_factor, Range::closed(0, 1), "of last step's sum");
+  v.number("relaxation", s.relaxation, Range::open_closed(0, 1), "Jacobi weight omega");
+  v.choice("update", s.update,
+           {{"compression_only", JacobiUpdate::compression_only}, {"projected", JacobiUpdate::projected}},
+           "stiffness update rule (sph/jacobi_update.h)");
 }
 
 }  // namespace gsph::sph
