@@ -13,8 +13,7 @@
 #include "render/render_settings.h"
 #include "sim/divergence_guard.h"
 #include "sim/scene_fluid.h"
-#include "sph/boundary_aabb.h"
-#include "sph/boundary_akinci2012.h"
+#include "sph/boundary.h"
 #include "sph/density_solve.h"
 #include "sph/divergence_solve.h"
 #include "sph/kernels.h"
@@ -65,41 +64,10 @@ void visit_fields(V& v, FluidBlockSettings& s) {
   v.integer("seed", s.seed, Range::closed(0, 2147483647), "random seed of the jitter");
 }
 
-enum class BoundaryModel { none, aabb, akinci2012 };
-
-struct StaticBoxSettings {
-  Vec3 min_m = Vec3::Zero();
-  Vec3 max_m = Vec3::Zero();
-};
-
-template <class V>
-void visit_fields(V& v, StaticBoxSettings& s) {
-  v.vec3("min_m", s.min_m, Range::any(), "m");
-  v.vec3("max_m", s.max_m, Range::any(), "m");
-}
-
-struct BoundarySettings {
-  BoundaryModel model = BoundaryModel::aabb;  // the paper's collision model
-  Vec3 box_min_m = Vec3::Zero();              // inner faces of the container
-  Vec3 box_max_m = Vec3::Constant(1.0);
-  sph::AabbBoundarySettings aabb;
-  sph::AkinciBoundarySettings akinci2012;
-  std::vector<StaticBoxSettings> static_boxes;  // solid obstacles (akinci2012 only)
-};
-
-template <class V>
-void visit_fields(V& v, BoundarySettings& s) {
-  v.choice("model", s.model,
-           {{"none", BoundaryModel::none},
-            {"aabb", BoundaryModel::aabb},
-            {"akinci2012", BoundaryModel::akinci2012}},
-           "none | aabb (paper: clamp + restitution) | akinci2012 (boundary particles)");
-  v.vec3("box_min_m", s.box_min_m, Range::any(), "m");
-  v.vec3("box_max_m", s.box_max_m, Range::any(), "m");
-  v.section("aabb", s.aabb);
-  v.section("akinci2012", s.akinci2012);
-  v.list("static_boxes", s.static_boxes);
-}
+// The boundary's settings live next to the boundary (sph/boundary.h).
+using sph::BoundaryModel;
+using sph::BoundarySettings;
+using sph::StaticBoxSettings;
 
 struct TimeSettings {
   sph::TimeStepSettings step;  // its keys sit directly in "time" (mode, dt_s, cfl_factor, ...)

@@ -4,6 +4,7 @@ add_library(gsph_sph
   radius_filter.cpp
   pair_kernels.cpp
   boundary_akinci2012.cpp
+  boundary.cpp
   boundary_hydrostatic.cpp
   boundary_aabb.cpp
   density_and_factor.cpp

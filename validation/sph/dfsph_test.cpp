@@ -1,12 +1,15 @@
 // Pins the DFSPH building blocks: the factor is the exact inverse of the own-particle response
 // of the predicted density (BK17 Eq. 11), the pairwise pressure update conserves momentum, and
-// Akinci boundary volumes are 1 / sum_k W_bk.
+// Akinci boundary volumes are 1 / sum_k W_bk, and the Boundary of each model does what
+// sph/boundary.h says.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
+#include "sph/boundary.h"
 #include "sph/boundary_akinci2012.h"
+#include "sph/boundary_hydrostatic.h"
 #include "sph/density_and_factor.h"
 #include "sph/pair_kernels.h"
 #include "sph/pressure_update.h"
@@ -138,6 +141,97 @@ TEST(AkinciBoundary, FullLatticeVolumesStartAContainerFullOfLatticeAtTheLatticeD
   const std::vector<double> published = container_start_densities(BoundaryVolume::boundary_neighbors);
   // The published volumes over-count: 1.026 rho0 on a face (derivation in boundary_akinci2012.h).
   EXPECT_GT(published[0] / 1000, 1.02);  // a corner particle
+}
+
+BoundarySettings unit_box(BoundaryModel model) {
+  BoundarySettings b;
+  b.model = model;
+  b.box_min_m = Vec3::Zero();
+  b.box_max_m = Vec3::Constant(0.1);
+  b.aabb.restitution = 0.5;
+  return b;
+}
+
+// One particle 0.02 m beyond the box's +x face, moving outwards at 1 m/s, after the clamp.
+ParticleSet clamped_outside_particle(const Boundary& boundary) {
+  ParticleSet fluid;
+  fluid.resize(1);
+  fluid.position_m[0] = Vec3(0.12, 0.05, 0.05);
+  fluid.velocity_m_s[0] = Vec3(1, 0, 0);
+  boundary.clamp_after_advection(fluid);
+  return fluid;
+}
+
+TEST(Boundary, OpenHasNoParticlesNoClampAndTheOwnWallFactor) {
+  const Kernel kernel(KernelType::cubic_spline, 0.02);
+  const Boundary open(unit_box(BoundaryModel::none), kernel, 0.005, 1000);
+  EXPECT_EQ(open.particles().size(), 0u);
+  EXPECT_EQ(open.pressure_factor(), 1.0);
+  EXPECT_EQ(clamped_outside_particle(open).position_m[0], Vec3(0.12, 0.05, 0.05));
+}
+
+TEST(Boundary, AabbClampsOneRadiusInsideWithRestitution) {
+  const Kernel kernel(KernelType::cubic_spline, 0.02);
+  const Boundary box(unit_box(BoundaryModel::aabb), kernel, 0.005, 1000);
+  EXPECT_EQ(box.particles().size(), 0u);
+  EXPECT_EQ(box.pressure_factor(), 1.0);
+  const ParticleSet fluid = clamped_outside_particle(box);
+  EXPECT_EQ(fluid.position_m[0], Vec3(0.1 - 0.005, 0.05, 0.05));
+  EXPECT_EQ(fluid.velocity_m_s[0], Vec3(-0.5, 0, 0));
+}
+
+TEST(Boundary, AkinciSamplesTheWallsAndStaticBoxesAndClampsAtTheFaces) {
+  const double r = 0.005;
+  const Kernel kernel(KernelType::cubic_spline, 4 * r);
+  BoundarySettings settings = unit_box(BoundaryModel::akinci2012);
+  settings.static_boxes = {{Vec3::Constant(0.04), Vec3::Constant(0.06)}};
+  const Boundary walls(settings, kernel, r, 1000);
+  BoundaryParticles expected;
+  sample_container_walls(expected, settings.box_min_m, settings.box_max_m, r, settings.akinci2012);
+  sample_solid_box(expected, Vec3::Constant(0.04), Vec3::Constant(0.06), r, settings.akinci2012);
+  finalize_boundary(expected, kernel, 1000, settings.akinci2012.volume, r);
+  EXPECT_EQ(walls.particles().position_m, expected.position_m);
+  EXPECT_EQ(walls.particles().mass_kg, expected.mass_kg);
+  EXPECT_EQ(walls.pressure_factor(), 1.0);
+  // At the face itself and inelastic (AkinciBoundarySettings::clamp_to_box).
+  const ParticleSet fluid = clamped_outside_particle(walls);
+  EXPECT_EQ(fluid.position_m[0], Vec3(0.1, 0.05, 0.05));
+  EXPECT_EQ(fluid.velocity_m_s[0], Vec3(0, 0, 0));
+  settings.akinci2012.clamp_to_box = false;
+  const Boundary unclamped(settings, kernel, r, 1000);
+  EXPECT_EQ(clamped_outside_particle(unclamped).position_m[0], Vec3(0.12, 0.05, 0.05));
+}
+
+// The wall accelerations of a particle one spacing above the floor of the Akinci container.
+std::vector<Vec3> wall_accelerations(const Boundary& boundary, const Kernel& kernel) {
+  ParticleSet fluid;
+  fluid.resize(1);
+  fluid.position_m[0] = Vec3(0.05, 0.05, 0.005);
+  fluid.mass_kg[0] = 1e-3;
+  fluid.density_kg_m3[0] = 1000;
+  const BoundaryParticles& walls = boundary.particles();
+  Neighborhood neighbors;
+  PairKernels pairs;
+  update_neighbors(neighbors, fluid.position_m, &walls.grid, walls.position_m,
+                   kernel.support_radius_m());
+  compute_pair_kernels(pairs, kernel, fluid.position_m, fluid.mass_kg, walls.position_m, neighbors);
+  std::vector<Vec3> accel(1, Vec3::Zero());
+  boundary.add_wall_accelerations(fluid, {neighbors, pairs, walls.mass_kg, boundary.pressure_factor()},
+                                  Vec3(0, 0, -9.81), accel);
+  return accel;
+}
+
+TEST(Boundary, MirroredWallPressureDoublesTheFactorAndAddsTheHydrostaticTerm) {
+  const double r = 0.005;
+  const Kernel kernel(KernelType::cubic_spline, 4 * r);
+  BoundarySettings settings = unit_box(BoundaryModel::akinci2012);
+  const Boundary own(settings, kernel, r, 1000);
+  EXPECT_EQ(wall_accelerations(own, kernel)[0], Vec3::Zero());
+  settings.akinci2012.pressure = BoundaryPressure::mirrored_hydrostatic;
+  const Boundary mirrored(settings, kernel, r, 1000);
+  EXPECT_EQ(mirrored.pressure_factor(), 2.0);
+  // The floor holds the particle up: an upward acceleration (boundary_hydrostatic.h).
+  EXPECT_GT(wall_accelerations(mirrored, kernel)[0].z(), 0.0);
 }
 
 }  // namespace
