@@ -213,7 +213,7 @@ out.append("")
 out.append("## Time per stage (median run, percent of the step loop)")
 out.append("")
 stage_names = ["neighbor_search", "density_and_factor", "non_pressure_forces", "density_solve",
-               "advect", "divergence_solve", "post_step_hooks", "other"]
+               "advect", "divergence_solve", "update_gaussians", "other"]
 out.append("| case | " + " | ".join(s.replace("_", " ") for s in stage_names) + " | ms per step |")
 out.append("|" + "---|" * (len(stage_names) + 2))
 for name, runs in by_case.items():

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "sim/case_settings.h"
 
 namespace gsph::sim {
 
@@ -52,20 +53,31 @@ void check_diverged_solve(const GuardSettings& settings, long step, const char* 
 
 }  // namespace
 
-void check_divergence(GuardState& state, const GuardSettings& settings, long step,
-                      const ParticleSet& particles, const Vec3* box_min_m, const Vec3* box_max_m,
-                      const sph::SolveReport& density, const SolveLimits& density_limits,
-                      const sph::SolveReport& divergence, const SolveLimits& divergence_limits) {
+GuardLimits guard_limits(const CaseSettings& settings) {
+  const BoundarySettings& b = settings.boundary;
+  const sph::DensitySolveSettings& density = settings.solver.density;
+  const sph::DivergenceSolveSettings& divergence = settings.solver.divergence;
+  return {b.model != BoundaryModel::none,
+          b.box_min_m,
+          b.box_max_m,
+          {density.max_iterations, density.max_density_error_percent},
+          {divergence.max_iterations, divergence.max_divergence_error_percent}};
+}
+
+void check_divergence(GuardState& state, const GuardSettings& settings, const GuardLimits& limits,
+                      long step, const ParticleSet& particles, const sph::SolveReport& density,
+                      const sph::SolveReport& divergence) {
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (!particles.position_m[i].allFinite())
       stop(step, particles, i, "non-finite position", particles.position_m[i]);
     if (!particles.velocity_m_s[i].allFinite())
       stop(step, particles, i, "non-finite velocity", particles.velocity_m_s[i]);
   }
-  if (box_min_m != nullptr && box_max_m != nullptr) {
-    const double margin = settings.escape_distance_in_box_diagonals * (*box_max_m - *box_min_m).norm();
-    const Vec3 lo = box_min_m->array() - margin;
-    const Vec3 hi = box_max_m->array() + margin;
+  if (limits.has_container) {
+    const double margin =
+        settings.escape_distance_in_box_diagonals * (limits.box_max_m - limits.box_min_m).norm();
+    const Vec3 lo = limits.box_min_m.array() - margin;
+    const Vec3 hi = limits.box_max_m.array() + margin;
     for (std::size_t i = 0; i < particles.size(); ++i) {
       const Vec3& x = particles.position_m[i];
       if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any())
@@ -74,9 +86,9 @@ void check_divergence(GuardState& state, const GuardSettings& settings, long ste
   }
   check_diverged_solve(settings, step, "density", density);
   check_diverged_solve(settings, step, "divergence", divergence);
-  check_stall(state.stalled_density_steps, settings, step, "density", density, density_limits);
+  check_stall(state.stalled_density_steps, settings, step, "density", density, limits.density);
   check_stall(state.stalled_divergence_steps, settings, step, "divergence", divergence,
-              divergence_limits);
+              limits.divergence);
 }
 
 }  // namespace gsph::sim

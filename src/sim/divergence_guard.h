@@ -44,10 +44,23 @@ struct SolveLimits {
   double tolerance_percent = 0;
 };
 
-// Throws DivergenceError if the state is broken. `box_min/max` may be null (no container).
-void check_divergence(GuardState& state, const GuardSettings& settings, long step,
-                      const ParticleSet& particles, const Vec3* box_min_m, const Vec3* box_max_m,
-                      const sph::SolveReport& density, const SolveLimits& density_limits,
-                      const sph::SolveReport& divergence, const SolveLimits& divergence_limits);
+// What the guard compares against, all from the case: the container (if any) and both solves'
+// iteration limits and tolerances.
+struct GuardLimits {
+  bool has_container = false;
+  Vec3 box_min_m = Vec3::Zero();
+  Vec3 box_max_m = Vec3::Zero();
+  SolveLimits density;
+  SolveLimits divergence;
+};
+
+struct CaseSettings;
+// The container of every boundary model but "none", and the limits of solver.density / .divergence.
+GuardLimits guard_limits(const CaseSettings& settings);
+
+// Throws DivergenceError if the state is broken.
+void check_divergence(GuardState& state, const GuardSettings& settings, const GuardLimits& limits,
+                      long step, const ParticleSet& particles, const sph::SolveReport& density,
+                      const sph::SolveReport& divergence);
 
 }  // namespace gsph::sim

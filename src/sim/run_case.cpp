@@ -91,7 +91,7 @@ nlohmann::json make_summary(const Simulation& simulation, const RunRecord& recor
                             {"density_solve", t.density_solve_s},
                             {"advect", t.advect_s},
                             {"divergence_solve", t.divergence_solve_s},
-                            {"post_step_hooks", t.post_step_hooks_s},
+                            {"update_gaussians", t.update_gaussians_s},
                             {"other", t.other_s}};
   return s;
 }

@@ -1,6 +1,6 @@
 // One simulation of a case: the fluid (which is also the Gaussians), the static boundary and the
-// DFSPH time step (Bender & Koschier 2017, Algorithm 1). Colleague steps plug in after advection
-// through post_step_hooks (the Gaussian covariance update goes there).
+// DFSPH time step (Bender & Koschier 2017, Algorithm 1), which ends with the Gaussian covariance
+// update. Observers plug in before the density solve and after the step through the hooks.
 #pragma once
 #include <functional>
 #include <vector>
@@ -9,7 +9,7 @@
 #include "sim/case_settings.h"
 #include "sim/divergence_guard.h"
 #include "sim/step_stats.h"
-#include "sph/boundary_akinci2012.h"
+#include "sph/boundary.h"
 #include "sph/divergence_solve.h"
 #include "sph/kernels.h"
 #include "sph/neighborhood.h"
@@ -58,8 +58,8 @@ struct StageWallTimes {
   double density_solve_s = 0;
   double advect_s = 0;              // advection and boundary clamp
   double divergence_solve_s = 0;
-  double post_step_hooks_s = 0;     // the Gaussian covariance update and other post-step hooks
-  double other_s = 0;               // pressure, statistics, guard, pre-density-solve hooks
+  double update_gaussians_s = 0;    // the Gaussian covariance update and its stretch limit
+  double other_s = 0;               // pressure, statistics, guard, both kinds of hooks
 };
 
 // Everything a step depends on besides the case: restoring it continues a run bitwise identically.
@@ -80,7 +80,7 @@ class Simulation {
 
   // One step (BK17 Algorithm 1): non-pressure forces, time step, velocity prediction, density solve,
   // advection, boundary, neighbours + densities + factors at the new positions, divergence solve,
-  // guard, hooks. Throws DivergenceError.
+  // statistics, guard, Gaussian update, post-step hooks. Throws DivergenceError.
   const StepStats& step();
 
   // Neighbour lists, densities and factors of the current positions, which step() otherwise
@@ -93,7 +93,7 @@ class Simulation {
   ParticleSet& fluid() { return fluid_; }
   // Null when the case has no boundary particles.
   const sph::BoundaryParticles* boundary() const {
-    return boundary_.size() > 0 ? &boundary_ : nullptr;
+    return boundary_.particles().size() > 0 ? &boundary_.particles() : nullptr;
   }
   const sph::Kernel& kernel() const { return kernel_; }
   double time_s() const { return time_s_; }
@@ -114,23 +114,36 @@ class Simulation {
   // the reordering or switch it off. 20 steps: a particle moves at most 0.4 (2r) per CFL step.
   int spatial_reorder_interval_steps = 20;
 
-  // Called in order after every step's advection and boundary handling.
+  // Called in order at the end of every step, after the Gaussian update.
   std::vector<PostStepHook> post_step_hooks;
   // Called in order right before every step's constant-density solve.
   std::vector<PreDensitySolveHook> pre_density_solve_hooks;
 
  private:
-  void set_up_boundary();
+  // The stages of step(), in its order.
+  void compute_non_pressure_accelerations();
+  double choose_time_step();
+  void predict_velocities(double dt_s);
+  sph::SolveReport solve_density(double dt_s);
+  void advect(double dt_s);
+  void reorder_spatially();
   // Neighbour lists, pair kernels, densities and factors of the current positions.
   void refresh_geometry();
-  // The pairs of the current geometry with the case's boundary pressure model.
+  sph::SolveReport solve_divergence(double dt_s);
+  void finish_statistics(StepStats& stats);
+  void check_guard();
+  void update_gaussians();
+  void run_post_step_hooks();
+
+  // The pairs of the current geometry with the boundary's pressure factor. Taken anew by every
+  // stage: they refer to neighbors_ and pairs_, which refresh_geometry() rebuilds.
   sph::StepPairs step_pairs() const;
-  bool mirrored_wall_pressure() const;
+  PostStepContext post_step_context();
 
   CaseSettings settings_;
   sph::Kernel kernel_;
   ParticleSet fluid_;
-  sph::BoundaryParticles boundary_;
+  sph::Boundary boundary_;
   sph::Neighborhood neighbors_;
   sph::PairKernels pairs_;
   std::vector<double> factor_;
@@ -139,6 +152,7 @@ class Simulation {
   sph::SolveScratch scratch_;
   GuardState guard_;
   StepStats last_;
+  PostStepHook update_gaussians_;  // the covariance update, empty when the case disables it
   StageWallTimes stage_times_;
   double time_s_ = 0;
   double previous_dt_s_ = 0;

@@ -30,13 +30,21 @@ sph::SolveReport report_with_final_error(double percent) {
   return report;
 }
 
-std::string guard_message(double density_error_percent, double divergence_error_percent) {
+GuardLimits no_container_limits() {
+  GuardLimits limits;
+  limits.density = {100, 0.01};
+  limits.divergence = {100, 0.01};
+  return limits;
+}
+
+std::string guard_message(double density_error_percent, double divergence_error_percent,
+                          const ParticleSet& particles = resting_particles(),
+                          const GuardLimits& limits = no_container_limits()) {
   GuardState state;
-  const SolveLimits limits{100, 0.01};
   try {
-    check_divergence(state, GuardSettings{}, 7, resting_particles(), nullptr, nullptr,
-                     report_with_final_error(density_error_percent), limits,
-                     report_with_final_error(divergence_error_percent), limits);
+    check_divergence(state, GuardSettings{}, limits, 7, particles,
+                     report_with_final_error(density_error_percent),
+                     report_with_final_error(divergence_error_percent));
   } catch (const DivergenceError& e) {
     return e.what();
   }
@@ -49,6 +57,37 @@ TEST(DivergenceGuard, StopsAtOnceWhenASolveEndsAboveAnyFluidState) {
   EXPECT_NE(guard_message(101.0, 0.0).find("step 7: the density solve diverged"), std::string::npos);
   EXPECT_NE(guard_message(0.0, 1e24).find("the divergence solve diverged"), std::string::npos);
   EXPECT_NE(guard_message(std::nan(""), 0.0).find("density solve diverged"), std::string::npos);
+}
+
+TEST(DivergenceGuard, LimitsComeFromTheCase) {
+  CaseSettings settings;
+  settings.boundary.box_min_m = Vec3(-1, -2, -3);
+  settings.boundary.box_max_m = Vec3(1, 2, 3);
+  settings.solver.density.max_iterations = 7;
+  settings.solver.density.max_density_error_percent = 0.02;
+  settings.solver.divergence.max_iterations = 9;
+  settings.solver.divergence.max_divergence_error_percent = 0.3;
+  const GuardLimits limits = guard_limits(settings);
+  EXPECT_TRUE(limits.has_container);  // the default model, aabb
+  EXPECT_EQ(limits.box_min_m, Vec3(-1, -2, -3));
+  EXPECT_EQ(limits.box_max_m, Vec3(1, 2, 3));
+  EXPECT_EQ(limits.density.max_iterations, 7);
+  EXPECT_EQ(limits.density.tolerance_percent, 0.02);
+  EXPECT_EQ(limits.divergence.max_iterations, 9);
+  EXPECT_EQ(limits.divergence.tolerance_percent, 0.3);
+  settings.boundary.model = BoundaryModel::none;
+  EXPECT_FALSE(guard_limits(settings).has_container);
+}
+
+TEST(DivergenceGuard, StopsAParticleFarOutsideTheContainerOnlyWhenThereIsOne) {
+  ParticleSet particles = resting_particles();
+  particles.position_m[1] = Vec3(0, 0, 5);  // 4 m above the unit box, whose diagonal is 1.7 m
+  GuardLimits limits = no_container_limits();
+  EXPECT_EQ(guard_message(0, 0, particles, limits), "");
+  limits.has_container = true;
+  limits.box_max_m = Vec3::Ones();
+  EXPECT_NE(guard_message(0, 0, particles, limits).find("particle 1 (id 1): left the container"),
+            std::string::npos);
 }
 
 TEST(DivergenceGuard, StopsTheHydrostaticColumnWhoseMirroredWallSolveDiverges) {
