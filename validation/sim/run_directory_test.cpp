@@ -64,6 +64,32 @@ TEST(RunDirectory, WritesCaseStatsHistoriesSummaryAndFrames) {
   EXPECT_EQ(sink.finished_steps, static_cast<std::size_t>(steps));
 }
 
+// The Gaussian update is a stage of its own: timed when the case updates covariances, zero when it
+// does not, and reported in summary.json under stage_wall_time_s.update_gaussians.
+TEST(RunDirectory, StageTimesCountTheGaussianUpdateOnlyWhenItRuns) {
+  for (const bool enabled : {true, false}) {
+    const CaseSettings settings = load_case(
+        validation::case_file_path("dam_break"),
+        {std::string("covariance.enabled=") + (enabled ? "true" : "false")});
+    Simulation simulation(settings);
+    for (int k = 0; k < 3; ++k) simulation.step();
+    const StageWallTimes& t = simulation.stage_wall_times();
+    EXPECT_EQ(t.update_gaussians_s > 0, enabled);
+    for (const double stage_s : {t.neighbor_search_s, t.density_and_factor_s, t.non_pressure_forces_s,
+                                 t.density_solve_s, t.advect_s, t.divergence_solve_s, t.other_s})
+      EXPECT_GT(stage_s, 0);
+  }
+  const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/stage_times";
+  std::filesystem::remove_all(dir);
+  nlohmann::json effective;
+  const CaseSettings settings = load_case(validation::case_file_path("dam_break"),
+                                          {"time.end_time_s=0.005"}, &effective);
+  Simulation simulation(settings);
+  run_simulation(simulation, effective, {dir, {}, false});
+  const nlohmann::json stages = io::parse_json_file(dir + "/summary.json")["stage_wall_time_s"];
+  EXPECT_TRUE(stages.contains("update_gaussians")) << stages.dump();
+}
+
 class FirstFrameSink : public FrameSink {
  public:
   void write_frame(const FrameInfo& info, const ParticleSet& fluid, const sph::BoundaryParticles*) override {
