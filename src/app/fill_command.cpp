@@ -5,11 +5,14 @@
 #include <filesystem>
 #include <system_error>
 
+#include <optional>
+
 #include "core/errors.h"
 #include "gaussian/sh_rotation.h"
 #include "io/case_reader.h"
 #include "io/ply_convert.h"
-#include "io/ply_reader.h"
+#include "sim/case_settings.h"
+#include "sim/scene_fluid.h"
 
 namespace gsph::app {
 
@@ -18,9 +21,12 @@ CLI::App* add_fill_command(CLI::App& cli, FillCommandOptions& o) {
       cli.add_subcommand("fill", "prepare and fill a 3DGS scene; write the SPH-ready set as .ply");
   command->add_option("input", o.input_ply, "3DGS .ply file")->required();
   command->add_option("-o,--output", o.output_ply, "output .ply (surface kept + seeds)")->required();
+  command->add_option("--case", o.case_file,
+                      "case file whose scene.* and fluid.* settings apply, and whose container "
+                      "box the scene must fit (default: the built-in defaults, no box)");
   command->add_option("--set", o.overrides,
-                      "override a setting: key.path=value, e.g. filling.mode=paper, "
-                      "particle_radius_m=0.01, prepare.rotation_angle_deg=90 (repeatable)");
+                      "override a case setting: key.path=value, e.g. scene.filling.mode=paper, "
+                      "fluid.particle_radius_m=0.01, scene.prepare.up=-y (repeatable)");
   return command;
 }
 
@@ -43,46 +49,44 @@ void check_fill_output(const FillCommandOptions& options) {
     throw InputError("", "-o", "an output path other than the input", options.output_ply);
 }
 
+// The keys `gsph fill` had before it read the case's: each names its key in the case now.
+void reject_old_fill_keys(const std::vector<std::string>& overrides) {
+  for (const std::string& assignment : overrides) {
+    const std::string key = assignment.substr(0, assignment.find('='));
+    std::string renamed;
+    if (key == "particle_radius_m") renamed = "fluid.particle_radius_m";
+    for (const char* section : {"prepare", "filling", "relaxation"}) {
+      const std::string prefix = std::string(section) + ".";
+      if (key == section || key.rfind(prefix, 0) == 0) renamed = "scene." + key;
+    }
+    if (!renamed.empty())
+      throw InputError("--set", key,
+                       "the case's key \"" + renamed + "\" (gsph fill reads scene.* and fluid.* "
+                       "as gsph run does)",
+                       assignment);
+  }
+}
+
 }  // namespace
 
 int run_fill(const FillCommandOptions& options) {
   check_fill_output(options);
-  FillCommandSettings settings;
-  if (!options.overrides.empty()) {
+  reject_old_fill_keys(options.overrides);
+  sim::CaseSettings settings;
+  std::optional<gaussian::ContainerBox> box;
+  if (!options.case_file.empty()) {
+    settings = sim::load_case(options.case_file, options.overrides);
+    box = sim::container_box(settings.boundary);
+  } else if (!options.overrides.empty()) {
     nlohmann::json json = io::write_settings(settings);
     for (const std::string& assignment : options.overrides) io::apply_override(json, assignment);
-    io::read_settings(json, "--set", "", settings);
+    settings = sim::read_case(json, "--set");
   }
-  const io::PlyReadResult ply = io::read_ply(options.input_ply);
-  gaussian::PrepareReport prepared;
-  const ParticleSet scene =
-      gaussian::prepare_scene(io::to_particle_set(ply.cloud), settings.prepare, &prepared);
-  gaussian::FillReport filled;
+  const gaussian::LatticeFluid fluid = sim::lattice_fluid(settings.fluid);
+  sim::SceneReport report;
   ParticleSet out =
-      gaussian::fill_scene(scene, settings.filling, settings.particle_radius_m, &filled);
-  std::fprintf(stderr,
-               "%s: %zu Gaussians, %zu below opacity %.3g dropped, scale %.6g; filling %s: "
-               "%zu surface kept, %zu seeded (r = %.4g m)\n",
-               options.input_ply.c_str(), prepared.input_count, prepared.dropped_low_opacity,
-               settings.prepare.min_opacity, prepared.scale,
-               gaussian::fill_mode_name(settings.filling.mode), filled.surface_kept,
-               filled.seeded, settings.particle_radius_m);
-  if (settings.filling.mode == gaussian::FillMode::solid)
-    std::fprintf(stderr,
-                 "solid filling: %zu buried Gaussians replaced by seeds, exterior sealed at %.4g m "
-                 "from the Gaussians\n",
-                 filled.buried_dropped, filled.sealing_distance_m);
-  if (settings.relaxation.enabled) {
-    gaussian::RelaxationFluid fluid;
-    fluid.particle_radius_m = settings.particle_radius_m;
-    const gaussian::RelaxationReport relaxed =
-        gaussian::relax_particles(out, settings.relaxation, fluid);
-    std::fprintf(stderr,
-                 "relaxation: %d steps, mean compression %.4g %% -> %.4g %%, max displacement "
-                 "%.4g m\n",
-                 relaxed.steps, relaxed.initial_compression_percent,
-                 relaxed.final_compression_percent, relaxed.max_displacement_m);
-  }
+      sim::scene_particles_from_file(options.input_ply, settings.scene, fluid, box, &report);
+  std::fputs(sim::describe_scene(report, settings.scene, fluid).c_str(), stderr);
   // A .ply stores no deformation: the scene rotation prepare_scene put there goes into the SH.
   gaussian::bake_deformation_rotation_into_sh(out);
   io::write_particles_ply(options.output_ply, out);

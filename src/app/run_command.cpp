@@ -25,18 +25,9 @@ std::string case_name_of(const std::string& case_file) {
 sim::Simulation make_simulation(const sim::CaseSettings& settings, const std::string& case_file) {
   if (settings.scene.ply.empty()) return sim::Simulation(settings);
   sim::SceneReport report;
-  ParticleSet fluid = sim::scene_fluid(settings.scene, settings.fluid, case_file, &report);
-  std::fprintf(stderr,
-               "scene %s: %zu Gaussians, %zu below opacity %.3g dropped, scaled by %.6g; filling %s: "
-               "%zu surface Gaussians kept, %zu seeded (r = %.4g m)\n",
-               report.ply_path.c_str(), report.gaussians_in_file, report.prepared.dropped_low_opacity,
-               settings.scene.prepare.min_opacity, report.prepared.scale,
-               gaussian::fill_mode_name(settings.scene.filling.mode), report.filled.surface_kept,
-               report.filled.seeded, settings.fluid.particle_radius_m);
-  if (settings.scene.relaxation.enabled)
-    std::fprintf(stderr, "relaxation: %d steps, mean compression %.4g %% -> %.4g %%\n",
-                 report.relaxed.steps, report.relaxed.initial_compression_percent,
-                 report.relaxed.final_compression_percent);
+  ParticleSet fluid = sim::scene_fluid(settings, case_file, &report);
+  std::fputs(sim::describe_scene(report, settings.scene, sim::lattice_fluid(settings.fluid)).c_str(),
+             stderr);
   return sim::Simulation(settings, std::move(fluid));
 }
 

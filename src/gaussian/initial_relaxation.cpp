@@ -24,12 +24,11 @@ double mean_compression_percent(const ParticleSet& particles, double rho0) {
 }  // namespace
 
 RelaxationReport relax_particles(ParticleSet& particles, const RelaxationSettings& settings,
-                                 const RelaxationFluid& fluid) {
+                                 const LatticeFluid& fluid) {
   RelaxationReport report;
-  const double r = fluid.particle_radius_m;
   const double rho0 = fluid.rest_density_kg_m3;
-  const sph::Kernel kernel(fluid.kernel, fluid.support_radius_factor * r);
-  const double mass = rho0 * std::pow(2 * r, 3);  // docs/design.md#lattice: m = rho0 (2r)^3
+  const sph::Kernel kernel = fluid.make_kernel();
+  const double mass = fluid.particle_mass_kg();
   std::fill(particles.mass_kg.begin(), particles.mass_kg.end(), mass);
   std::fill(particles.velocity_m_s.begin(), particles.velocity_m_s.end(), Vec3::Zero());
   std::fill(particles.kappa_density.begin(), particles.kappa_density.end(), 0.0);

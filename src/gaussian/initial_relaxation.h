@@ -6,7 +6,7 @@
 #pragma once
 #include "core/particle_set.h"
 #include "core/settings_fields.h"
-#include "sph/kernels.h"
+#include "gaussian/lattice_fluid.h"
 
 namespace gsph::gaussian {
 
@@ -29,14 +29,6 @@ void visit_fields(V& v, RelaxationSettings& s) {
   v.number("velocity_damping", s.velocity_damping, Range::closed(0, 1), "share per step");
 }
 
-// The fluid constants the relaxation needs (the case's "fluid" section).
-struct RelaxationFluid {
-  double particle_radius_m = 0.005;
-  double rest_density_kg_m3 = 1000;
-  sph::KernelType kernel = sph::KernelType::cubic_spline;
-  double support_radius_factor = 4;  // h / r
-};
-
 struct RelaxationReport {
   int steps = 0;
   double initial_compression_percent = 0;  // mean over particles of max(rho / rho0 - 1, 0), in %
@@ -45,9 +37,10 @@ struct RelaxationReport {
   int total_density_iterations = 0;
 };
 
-// Moves positions (velocities end at zero if velocity_damping = 1); sets mass = rho0 (2r)^3 and
-// density to the last computed SPH density. Covariances are left as they are. Deterministic.
+// Moves positions (velocities end at zero if velocity_damping = 1); sets the lattice mass
+// rho0 (2r)^3 and density to the last computed SPH density. `fluid` is the simulation's (the
+// case's "fluid" section), so the relaxed set is at rest for the fluid that will run. Covariances are left as they are. Deterministic.
 RelaxationReport relax_particles(ParticleSet& particles, const RelaxationSettings& settings,
-                                 const RelaxationFluid& fluid);
+                                 const LatticeFluid& fluid);
 
 }  // namespace gsph::gaussian

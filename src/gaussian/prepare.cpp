@@ -17,6 +17,19 @@ void bounding_box(const ParticleSet& particles, Vec3& min_m, Vec3& max_m) {
   }
 }
 
+Mat3 up_axis_rotation(UpAxis up) {
+  Mat3 r;
+  switch (up) {
+    case UpAxis::plus_z: return Mat3::Identity();
+    case UpAxis::minus_z: r << 1, 0, 0, 0, -1, 0, 0, 0, -1; return r;  // half turn about x
+    case UpAxis::plus_y: r << 1, 0, 0, 0, 0, -1, 0, 1, 0; return r;   // +90 deg about x
+    case UpAxis::minus_y: r << 1, 0, 0, 0, 0, 1, 0, -1, 0; return r;  // -90 deg about x
+    case UpAxis::plus_x: r << 0, 0, -1, 0, 1, 0, 1, 0, 0; return r;   // -90 deg about y
+    case UpAxis::minus_x: r << 0, 0, 1, 0, 1, 0, -1, 0, 0; return r;  // +90 deg about y
+  }
+  return Mat3::Identity();
+}
+
 ParticleSet prepare_scene(const ParticleSet& scene, const PrepareSettings& settings,
                           PrepareReport* report) {
   PrepareReport r;
@@ -38,6 +51,7 @@ ParticleSet prepare_scene(const ParticleSet& scene, const PrepareSettings& setti
     const double angle = settings.rotation_angle_deg * std::numbers::pi / 180.0;
     r.rotation = Eigen::AngleAxisd(angle, settings.rotation_axis.normalized()).toRotationMatrix();
   }
+  if (settings.up != UpAxis::plus_z) r.rotation = Mat3(r.rotation * up_axis_rotation(settings.up));
   for (std::size_t i = 0; i < out.size(); ++i) out.position_m[i] = r.rotation * out.position_m[i];
 
   if (settings.normalize) {

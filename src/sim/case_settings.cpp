@@ -84,14 +84,9 @@ CaseSettings load_case(const std::string& path, const std::vector<std::string>& 
 }
 
 double support_radius_m(const FluidSettings& fluid) {
-  return fluid.support_radius_factor * fluid.particle_radius_m;
+  return lattice_fluid(fluid).support_radius_m();
 }
 
-double particle_mass_kg(const FluidSettings& fluid) {
-  // rho0 (2r)^3: a lattice of spacing 2r then starts at rho = rho0 (to the lattice sum, -2.8e-5 for
-  // the cubic spline at h = 4r). SPlisHSPlasH uses 0.8 (2r)^3, which starts a column at 0.8 rho0.
-  const double spacing = 2 * fluid.particle_radius_m;
-  return fluid.rest_density_kg_m3 * spacing * spacing * spacing;
-}
+double particle_mass_kg(const FluidSettings& fluid) { return lattice_fluid(fluid).particle_mass_kg(); }
 
 }  // namespace gsph::sim

@@ -193,7 +193,8 @@ CaseSettings read_case(const nlohmann::json& root, const std::string& file);
 CaseSettings load_case(const std::string& path, const std::vector<std::string>& overrides,
                        nlohmann::json* effective = nullptr);
 
-// The support radius h = support_radius_factor * r and the particle mass rho0 (2r)^3.
+// The support radius h = support_radius_factor * r and the particle mass rho0 (2r)^3
+// (gaussian::LatticeFluid, via sim::lattice_fluid).
 double support_radius_m(const FluidSettings& fluid);
 double particle_mass_kg(const FluidSettings& fluid);
 

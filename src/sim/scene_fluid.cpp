@@ -1,5 +1,6 @@
 #include "sim/scene_fluid.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "io/ply_convert.h"
@@ -8,30 +9,107 @@
 
 namespace gsph::sim {
 
+gaussian::LatticeFluid lattice_fluid(const FluidSettings& fluid) {
+  return gaussian::LatticeFluid{fluid.particle_radius_m, fluid.rest_density_kg_m3, fluid.kernel,
+                                fluid.support_radius_factor};
+}
+
+std::optional<gaussian::ContainerBox> container_box(const BoundarySettings& boundary) {
+  if (boundary.model == BoundaryModel::none) return std::nullopt;
+  return gaussian::ContainerBox{boundary.box_min_m, boundary.box_max_m};
+}
+
 std::string resolve_scene_path(const std::string& ply, const std::string& case_file) {
   const std::filesystem::path path(ply);
   if (path.is_absolute() || case_file.empty()) return ply;
   return (std::filesystem::path(case_file).parent_path() / path).lexically_normal().string();
 }
 
-ParticleSet scene_fluid(const SceneSettings& scene, const FluidSettings& fluid,
-                        const std::string& case_file, SceneReport* report) {
+ParticleSet prepare_and_place(const ParticleSet& gaussians, const gaussian::PrepareSettings& prepare,
+                              const gaussian::LatticeFluid& fluid,
+                              const std::optional<gaussian::ContainerBox>& box,
+                              const std::string& scene_name, SceneReport* report) {
   SceneReport local;
   SceneReport& r = report != nullptr ? *report : local;
-  r.ply_path = resolve_scene_path(scene.ply, case_file);
-  const io::PlyReadResult read = io::read_ply(r.ply_path);
-  r.gaussians_in_file = read.vertices_in_file;
-  const ParticleSet prepared =
-      gaussian::prepare_scene(io::to_particle_set(read.cloud), scene.prepare, &r.prepared);
+  ParticleSet prepared = gaussian::prepare_scene(gaussians, prepare, &r.prepared);
+  r.placement_shift_m = gaussian::place_scene(prepared, prepare.place, box, fluid, scene_name);
+  gaussian::bounding_box(prepared, r.bounds_min_m, r.bounds_max_m);
+  return prepared;
+}
+
+ParticleSet fill_prepared_scene(const ParticleSet& prepared, const SceneSettings& scene,
+                                const gaussian::LatticeFluid& fluid, SceneReport* report) {
+  SceneReport local;
+  SceneReport& r = report != nullptr ? *report : local;
   ParticleSet filled =
       gaussian::fill_scene(prepared, scene.filling, fluid.particle_radius_m, &r.filled);
-  if (scene.relaxation.enabled) {
-    const gaussian::RelaxationFluid relaxation_fluid{fluid.particle_radius_m, fluid.rest_density_kg_m3,
-                                                     fluid.kernel, fluid.support_radius_factor};
-    r.relaxed = gaussian::relax_particles(filled, scene.relaxation, relaxation_fluid);
-  }
+  r.relaxation_ran = scene.relaxation.enabled;
+  if (scene.relaxation.enabled) r.relaxed = gaussian::relax_particles(filled, scene.relaxation, fluid);
   for (Vec3& v : filled.velocity_m_s) v = scene.initial_velocity_m_s;
   return filled;
+}
+
+ParticleSet scene_particles_from_file(const std::string& ply_path, const SceneSettings& scene,
+                                      const gaussian::LatticeFluid& fluid,
+                                      const std::optional<gaussian::ContainerBox>& box,
+                                      SceneReport* report) {
+  SceneReport local;
+  SceneReport& r = report != nullptr ? *report : local;
+  r.ply_path = ply_path;
+  const io::PlyReadResult read = io::read_ply(ply_path);
+  r.gaussians_in_file = read.vertices_in_file;
+  const ParticleSet prepared =
+      prepare_and_place(io::to_particle_set(read.cloud), scene.prepare, fluid, box, ply_path, &r);
+  return fill_prepared_scene(prepared, scene, fluid, &r);
+}
+
+ParticleSet scene_fluid(const CaseSettings& settings, const std::string& case_file,
+                        SceneReport* report) {
+  return scene_particles_from_file(resolve_scene_path(settings.scene.ply, case_file), settings.scene,
+                                   lattice_fluid(settings.fluid), container_box(settings.boundary),
+                                   report);
+}
+
+std::string describe_scene(const SceneReport& r, const SceneSettings& scene,
+                           const gaussian::LatticeFluid& fluid) {
+  char line[1024];
+  std::string out;
+  std::snprintf(line, sizeof line,
+                "scene %s: %zu Gaussians, %zu below opacity %.3g dropped, scaled by %.6g; filling "
+                "%s: %zu surface Gaussians kept, %zu seeded (r = %.4g m)\n",
+                r.ply_path.c_str(), r.gaussians_in_file, r.prepared.dropped_low_opacity,
+                scene.prepare.min_opacity, r.prepared.scale,
+                gaussian::fill_mode_name(scene.filling.mode), r.filled.surface_kept, r.filled.seeded,
+                fluid.particle_radius_m);
+  out += line;
+  if (scene.prepare.place == gaussian::ScenePlacement::on_floor) {
+    std::snprintf(line, sizeof line, "placed on the floor: moved by [%.6g, %.6g, %.6g] m\n",
+                  r.placement_shift_m.x(), r.placement_shift_m.y(), r.placement_shift_m.z());
+    out += line;
+  }
+  if (scene.filling.mode == gaussian::FillMode::solid) {
+    std::snprintf(line, sizeof line,
+                  "solid filling: %zu buried Gaussians replaced by seeds, exterior sealed at %.4g m "
+                  "from the Gaussians\n",
+                  r.filled.buried_dropped, r.filled.sealing_distance_m);
+    out += line;
+  }
+  if (r.relaxation_ran) {
+    std::snprintf(line, sizeof line,
+                  "relaxation: %d steps, mean compression %.4g %% -> %.4g %%, max displacement "
+                  "%.4g m\n",
+                  r.relaxed.steps, r.relaxed.initial_compression_percent,
+                  r.relaxed.final_compression_percent, r.relaxed.max_displacement_m);
+    out += line;
+  }
+  return out;
+}
+
+nlohmann::json scene_summary(const SceneReport& r) {
+  return {{"ply", std::filesystem::path(r.ply_path).filename().string()},
+          {"gaussians_in_file", r.gaussians_in_file},
+          {"kept", r.filled.surface_kept},
+          {"seeded", r.filled.seeded}};
 }
 
 }  // namespace gsph::sim

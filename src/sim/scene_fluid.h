@@ -1,14 +1,20 @@
-// The Gaussian front end of `gsph run`: a trained 3DGS scene becomes the fluid (particle i is
-// Gaussian i): read the .ply, prepare (cull, turn, normalise), fill (solid by default), optionally
-// relax, and give every particle the case's initial velocity.
+// The scene pipeline, shared by `gsph run`, `gsph fill` and the filling cases: a trained 3DGS
+// scene becomes the initial fluid (particle i is Gaussian i): read the .ply, prepare (cull, turn
+// its up axis to +z, rotate, normalise), place it in the container (or check that it fits), fill
+// it (solid by default), optionally relax it, and give every particle the initial velocity.
+// The lattice constants (r, rho0, kernel, h) are the case's "fluid" section throughout.
 #pragma once
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "core/particle_set.h"
 #include "core/settings_fields.h"
 #include "gaussian/filling.h"
 #include "gaussian/initial_relaxation.h"
+#include "gaussian/lattice_fluid.h"
 #include "gaussian/prepare.h"
+#include "gaussian/scene_placement.h"
 
 namespace gsph::sim {
 
@@ -30,20 +36,57 @@ void visit_fields(V& v, SceneSettings& s) {
 }
 
 struct SceneReport {
-  std::string ply_path;
+  std::string ply_path;            // the file read ("" for a scene given in memory)
   std::size_t gaussians_in_file = 0;
   gaussian::PrepareReport prepared;
+  Vec3 placement_shift_m = Vec3::Zero();  // scene.prepare.place = on_floor's move
+  Vec3 bounds_min_m = Vec3::Zero();       // the prepared, placed centres' bounding box
+  Vec3 bounds_max_m = Vec3::Zero();
   gaussian::FillReport filled;
+  bool relaxation_ran = false;
   gaussian::RelaxationReport relaxed;
 };
 
 struct FluidSettings;
+struct BoundarySettings;
+struct CaseSettings;
 
-// The fluid of a scene case. `case_file` resolves a relative scene.ply.
-ParticleSet scene_fluid(const SceneSettings& scene, const FluidSettings& fluid,
-                        const std::string& case_file, SceneReport* report = nullptr);
+// The fluid's lattice notion from the case's "fluid" section.
+gaussian::LatticeFluid lattice_fluid(const FluidSettings& fluid);
+
+// The container box of the case; none with boundary.model "none".
+std::optional<gaussian::ContainerBox> container_box(const BoundarySettings& boundary);
+
+// Stage 1 on Gaussians in memory: prepare and place (InputError naming `scene_name` if the scene
+// does not fit the container).
+ParticleSet prepare_and_place(const ParticleSet& gaussians, const gaussian::PrepareSettings& prepare,
+                              const gaussian::LatticeFluid& fluid,
+                              const std::optional<gaussian::ContainerBox>& box,
+                              const std::string& scene_name, SceneReport* report = nullptr);
+
+// Stage 2 on a prepared scene: fill, relax (if enabled), set the initial velocity.
+ParticleSet fill_prepared_scene(const ParticleSet& prepared, const SceneSettings& scene,
+                                const gaussian::LatticeFluid& fluid, SceneReport* report = nullptr);
+
+// Both stages on the .ply at `ply_path` (scene.ply itself is not read: `gsph fill` passes its input).
+ParticleSet scene_particles_from_file(const std::string& ply_path, const SceneSettings& scene,
+                                      const gaussian::LatticeFluid& fluid,
+                                      const std::optional<gaussian::ContainerBox>& box,
+                                      SceneReport* report = nullptr);
+
+// The initial fluid of a scene case (`gsph run`): scene.ply resolved against `case_file`, the
+// case's fluid and container.
+ParticleSet scene_fluid(const CaseSettings& settings, const std::string& case_file,
+                        SceneReport* report = nullptr);
 
 // "scene.ply" resolved against the case file's directory (absolute paths stay as they are).
 std::string resolve_scene_path(const std::string& ply, const std::string& case_file);
+
+// What the pipeline did, as lines for stderr (the same for run and fill).
+std::string describe_scene(const SceneReport& report, const SceneSettings& scene,
+                           const gaussian::LatticeFluid& fluid);
+
+// {"ply": file name, "gaussians_in_file", "kept", "seeded"}: the scene's entry of a run summary.
+nlohmann::json scene_summary(const SceneReport& report);
 
 }  // namespace gsph::sim

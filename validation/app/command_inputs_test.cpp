@@ -17,6 +17,8 @@
 #include "io/ply_convert.h"
 #include "io/ply_reader.h"
 #include "io/ply_writer.h"
+#include "sim/case_settings.h"
+#include "sim/scene_fluid.h"
 #include "validation/io/ply_test_cloud.h"
 
 namespace gsph::app {
@@ -131,10 +133,10 @@ TEST(FillCommand, RotationTurnsTheShWithTheScene) {
   const std::string dir = scratch_dir("fill_rotation");
   const io::GaussianCloud cloud = io::testing::random_cloud(24, 3, false, 5);
   io::write_ply(dir + "/in.ply", cloud);
-  ASSERT_EQ(command_error({"fill", dir + "/in.ply", "-o", dir + "/out.ply", "--set", "prepare.min_opacity=0",
-                           "--set", "prepare.normalize=false", "--set", "prepare.rotation_axis=[1,2,3]",
-                           "--set", "prepare.rotation_angle_deg=70", "--set", "filling.mode=none",
-                           "--set", "filling.subsampling=none"}),
+  ASSERT_EQ(command_error({"fill", dir + "/in.ply", "-o", dir + "/out.ply", "--set", "scene.prepare.min_opacity=0",
+                           "--set", "scene.prepare.normalize=false", "--set", "scene.prepare.rotation_axis=[1,2,3]",
+                           "--set", "scene.prepare.rotation_angle_deg=70", "--set", "scene.filling.mode=none",
+                           "--set", "scene.filling.subsampling=none"}),
             "");
   const ParticleSet in = io::to_particle_set(cloud);
   const ParticleSet out = io::to_particle_set(io::read_ply(dir + "/out.ply").cloud);
@@ -162,6 +164,73 @@ TEST(FillCommand, RotationTurnsTheShWithTheScene) {
   // The coefficients are stored as float: a few float ulps of colours of order 1 (3.6e-7 here;
   // 1.5 with the SH written unturned).
   EXPECT_LT(max_difference, 2e-6);
+}
+
+const std::string kDonutPly = std::string(GSPH_SOURCE_DIR) + "/cases/scenes/gshairlod_donut_fused.ply";
+
+// A case with the donut at r = 0.02, placed on the floor of its box and relaxed with a kernel and
+// support other than the built-in defaults, so a fill that relaxed with other constants than the
+// run's would move the particles elsewhere.
+std::string write_scene_case(const std::string& dir, const std::string& prepare) {
+  const std::string path = dir + "/scene_case.json";
+  std::ofstream(path) << R"({"scene": {"ply": ")" << kDonutPly << R"(", "prepare": )" << prepare
+                      << R"(, "relaxation": {"enabled": true, "max_steps": 5}},
+    "fluid": {"particle_radius_m": 0.02, "kernel": "wendland_c2", "support_radius_factor": 3},
+    "boundary": {"model": "aabb", "box_min_m": [0, 0, 0], "box_max_m": [1.2, 1.2, 1.0]}})";
+  return path;
+}
+
+TEST(FillCommand, FillsAsTheRunDoesFromTheSameCase) {
+  const std::string dir = scratch_dir("fill_as_run");
+  const std::string case_file = write_scene_case(dir, R"({"place": "on_floor"})");
+  ASSERT_EQ(command_error({"fill", kDonutPly, "-o", dir + "/out.ply", "--case", case_file,
+                           "--set", "scene.relaxation.max_steps=3"}),
+            "");
+  // The run's initial fluid from the same case and override (the ply holds float positions).
+  sim::SceneReport report;
+  const ParticleSet run = sim::scene_fluid(
+      sim::load_case(case_file, {"scene.relaxation.max_steps=3"}), case_file, &report);
+  EXPECT_EQ(report.relaxed.steps, 3);
+  EXPECT_GT(report.relaxed.max_displacement_m, 0);  // the relaxation moved particles
+  EXPECT_NE(report.placement_shift_m, Vec3::Zero());
+  const nlohmann::json summary = sim::scene_summary(report);
+  EXPECT_EQ(summary.value("ply", ""), "gshairlod_donut_fused.ply");
+  EXPECT_EQ(summary.value("kept", 0u) + summary.value("seeded", 0u), run.size());
+  EXPECT_GT(summary.value("gaussians_in_file", 0u), summary.value("kept", 0u));
+  const ParticleSet fill = io::to_particle_set(io::read_ply(dir + "/out.ply").cloud);
+  ASSERT_EQ(fill.size(), run.size());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < run.size(); ++i)
+    if (fill.position_m[i] != run.position_m[i].cast<float>().cast<double>()) ++differing;
+  EXPECT_EQ(differing, 0u);
+}
+
+TEST(FillCommand, SceneOutsideTheCaseBoxIsRefused) {
+  const std::string dir = scratch_dir("fill_outside");
+  // Preparation's default centre is the origin: half the scene below the floor.
+  const std::string case_file = write_scene_case(dir, "{}");
+  const std::string error = command_error({"fill", kDonutPly, "-o", dir + "/out.ply", "--case", case_file});
+  EXPECT_NE(error.find(kDonutPly), std::string::npos) << error;
+  EXPECT_NE(error.find("the prepared scene's bounds [-0."), std::string::npos) << error;
+  EXPECT_NE(error.find("[0, 0, 0] .. [1.2, 1.2, 1] m"), std::string::npos) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.ply"));
+  // The run refuses it the same way.
+  EXPECT_THROW(sim::scene_fluid(sim::load_case(case_file, {}), case_file), InputError);
+}
+
+TEST(FillCommand, OldKeysAreRefusedWithTheCaseKey) {
+  const std::string dir = scratch_dir("fill_old_keys");
+  const std::pair<std::string, std::string> renamed[] = {
+      {"particle_radius_m=0.01", "\"fluid.particle_radius_m\""},
+      {"filling.mode=paper", "\"scene.filling.mode\""},
+      {"prepare.min_opacity=0", "\"scene.prepare.min_opacity\""},
+      {"relaxation.enabled=true", "\"scene.relaxation.enabled\""}};
+  for (const auto& [assignment, key] : renamed) {
+    const std::string error =
+        command_error({"fill", kGoodPly, "-o", dir + "/out.ply", "--set", assignment});
+    EXPECT_NE(error.find("expected the case's key " + key), std::string::npos) << error;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out.ply"));
 }
 
 }  // namespace

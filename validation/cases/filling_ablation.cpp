@@ -4,12 +4,13 @@
 #include <sstream>
 
 #include "gaussian/filling.h"
-#include "gaussian/initial_relaxation.h"
+#include "gaussian/lattice_fluid.h"
 #include "gaussian/point_kd_tree.h"
 #include "gaussian/prepare.h"
 #include "io/atomic_file.h"
 #include "io/ply_convert.h"
 #include "io/ply_reader.h"
+#include "sim/scene_fluid.h"
 #include "sim/simulation.h"
 #include "validation/cases/density_slice_image.h"
 #include "validation/cases/filling_shapes.h"
@@ -79,7 +80,8 @@ std::vector<AblationVariantResult> run_ablation_scene(const AblationScene& scene
                                                       const AblationOptions& options,
                                                       const std::string& report_dir) {
   const double r = scene.particle_radius_m;
-  const sph::Kernel kernel(sph::KernelType::cubic_spline, 4 * r);  // h = 4r (docs/design.md#lattice)
+  const gaussian::LatticeFluid fluid{r};  // water, cubic spline, h = 4r (docs/design.md#lattice)
+  const sph::Kernel kernel = fluid.make_kernel();
   const gaussian::PointKdTree surface_tree(scene.surface.position_m);
   Vec3 lo, hi;
   gaussian::bounding_box(scene.surface, lo, hi);
@@ -90,14 +92,10 @@ std::vector<AblationVariantResult> run_ablation_scene(const AblationScene& scene
   view.half_width_m = 0.6 * (hi - lo).maxCoeff();
   std::vector<AblationVariantResult> results;
   for (const Variant& variant : variants()) {
-    ParticleSet set = gaussian::fill_scene(scene.surface, variant.filling, r);
-    if (variant.relax) {
-      gaussian::RelaxationSettings relax;
-      relax.enabled = true;
-      gaussian::RelaxationFluid fluid;
-      fluid.particle_radius_m = r;
-      gaussian::relax_particles(set, relax, fluid);
-    }
+    sim::SceneSettings settings;
+    settings.filling = variant.filling;
+    settings.relaxation.enabled = variant.relax;
+    const ParticleSet set = sim::fill_prepared_scene(scene.surface, settings, fluid);
     AblationVariantResult res;
     res.scene = scene.name;
     res.variant = variant.name;
@@ -221,8 +219,10 @@ AblationScene donut_scene() {
   AblationScene donut;
   donut.name = "donut";
   donut.particle_radius_m = 0.01;
-  donut.surface = gaussian::prepare_scene(io::to_particle_set(io::read_ply(donut_scene_path()).cloud),
-                                          gaussian::PrepareSettings{});
+  donut.surface =
+      sim::prepare_and_place(io::to_particle_set(io::read_ply(donut_scene_path()).cloud),
+                             gaussian::PrepareSettings{}, gaussian::LatticeFluid{donut.particle_radius_m},
+                             std::nullopt, donut_scene_path());
   return donut;
 }
 

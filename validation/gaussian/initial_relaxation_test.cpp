@@ -19,7 +19,7 @@ ParticleSet cubic_block(int per_axis, double spacing_m) {
 }
 
 TEST(InitialRelaxation, LatticeAtRestSpacingNeedsNoStep) {
-  RelaxationFluid fluid;
+  LatticeFluid fluid;
   ParticleSet set = cubic_block(12, 2 * fluid.particle_radius_m);
   const std::vector<Vec3> before = set.position_m;
   RelaxationSettings settings;
@@ -31,7 +31,7 @@ TEST(InitialRelaxation, LatticeAtRestSpacingNeedsNoStep) {
 }
 
 TEST(InitialRelaxation, CompressedBlockRelaxesAndIsThreadIndependent) {
-  RelaxationFluid fluid;
+  LatticeFluid fluid;
   RelaxationSettings settings;
   settings.max_steps = 20;
   // Spacing 0.9 * 2r: rho / rho0 = 1 / 0.9^3 = 1.37 inside.
