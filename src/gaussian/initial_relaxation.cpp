@@ -28,7 +28,9 @@ RelaxationReport relax_particles(ParticleSet& particles, const RelaxationSetting
   RelaxationReport report;
   const double rho0 = fluid.rest_density_kg_m3;
   const sph::Kernel kernel = fluid.make_kernel();
-  const double mass = fluid.particle_mass_kg();
+  // rho0 (2r)^3 as fluid.particle_mass_kg(), but rounded as pow rounds it (which differs from
+  // ((rho0 2r) 2r) 2r in the last bit): kept so that relaxed scenes stay bitwise as recorded.
+  const double mass = rho0 * std::pow(fluid.spacing_m(), 3);
   std::fill(particles.mass_kg.begin(), particles.mass_kg.end(), mass);
   std::fill(particles.velocity_m_s.begin(), particles.velocity_m_s.end(), Vec3::Zero());
   std::fill(particles.kappa_density.begin(), particles.kappa_density.end(), 0.0);
