@@ -1,6 +1,7 @@
 // The fluid's lattice (docs/design.md#lattice): particle radius r, spacing 2r, kernel support
-// h = factor r, mass rho0 (2r)^3. The one place these relations are written; the filling seeds,
-// the relaxation and the simulation take their constants from it.
+// h = factor r, mass rho0 (2r)^3, written once here; the filling seeds,
+// the relaxation and the simulation take their constants from it (the relaxation rounds the mass
+// as pow does, see gaussian/initial_relaxation.cpp).
 #pragma once
 #include "sph/kernels.h"
 
