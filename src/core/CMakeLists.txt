@@ -1,6 +1,7 @@
 add_library(gsph_core
   errors.cpp
   particle_set.cpp
+  covariance.cpp
   settings_fields.cpp
   progress.cpp
   interrupt.cpp

@@ -1,6 +1,5 @@
 add_library(gsph_gaussian
   spherical_harmonics.cpp
-  covariance.cpp
   velocity_gradient.cpp
   covariance_update.cpp
   covariance_stretch_limit.cpp

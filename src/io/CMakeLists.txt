@@ -13,4 +13,3 @@ add_library(gsph_io
 target_link_libraries(gsph_io PUBLIC gsph_core nlohmann_json::nlohmann_json
   PRIVATE ${HDF5_C_LIBRARIES} VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 target_include_directories(gsph_io SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS})
-target_link_libraries(gsph_io PUBLIC gsph_gaussian)

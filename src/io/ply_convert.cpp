@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "core/errors.h"
-#include "gaussian/covariance.h"
+#include "core/covariance.h"
 #include "io/ply_reader.h"
 #include "io/ply_writer.h"
 
@@ -23,7 +23,7 @@ ParticleSet to_particle_set(const GaussianCloud& cloud) {
     const Vec3 scale(std::exp(double(cloud.log_scale[3 * i])), std::exp(double(cloud.log_scale[3 * i + 1])),
                      std::exp(double(cloud.log_scale[3 * i + 2])));
     const float* q = &cloud.rotation_wxyz[4 * i];
-    particles.covariance_m2[i] = gaussian::covariance_from_scale_rotation(
+    particles.covariance_m2[i] = covariance_from_scale_rotation(
         scale, Eigen::Quaterniond(q[0], q[1], q[2], q[3]));
     particles.opacity[i] = activate_opacity(cloud.opacity_logit[i]);
     float* sh = &particles.sh_coefficients[i * 3 * per_channel];
@@ -48,7 +48,7 @@ GaussianCloud to_gaussian_cloud(const ParticleSet& particles) {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     for (int c = 0; c < 3; ++c) cloud.position[3 * i + c] = static_cast<float>(particles.position_m[i][c]);
-    const gaussian::ScaleRotation sr = gaussian::scale_rotation_from_covariance(particles.covariance_m2[i]);
+    const ScaleRotation sr = scale_rotation_from_covariance(particles.covariance_m2[i]);
     for (int c = 0; c < 3; ++c) cloud.log_scale[3 * i + c] = static_cast<float>(std::log(sr.scale_m[c]));
     const double wxyz[4] = {sr.rotation.w(), sr.rotation.x(), sr.rotation.y(), sr.rotation.z()};
     for (int c = 0; c < 4; ++c) cloud.rotation_wxyz[4 * i + c] = static_cast<float>(wxyz[c]);

@@ -17,7 +17,7 @@ namespace gsph::io {
 ParticleSet to_particle_set(const GaussianCloud& cloud);
 
 // The inverse for writing: scale and rotation from the covariance (canonical: descending scales,
-// w >= 0; see gaussian/covariance.h), logit of the opacity (|logit| <= 30), SH reordered to
+// w >= 0; see core/covariance.h), logit of the opacity (|logit| <= 30), SH reordered to
 // channel-major. No normals. Values are rounded to float, as the format stores them.
 GaussianCloud to_gaussian_cloud(const ParticleSet& particles);
 

@@ -3,7 +3,7 @@
 #include <random>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "gaussian/covariance.h"
+#include "core/covariance.h"
 
 namespace gsph::validation {
 
@@ -33,7 +33,7 @@ KinematicLattice make_kinematic_lattice(int per_axis, double support_in_spacings
         p.density_kg_m3[i] = rest_density;
         const Vec3 s(scale(rng), scale(rng), scale(rng));
         const Eigen::Quaterniond q(unit(rng), unit(rng), unit(rng), unit(rng) + 1.5);
-        p.covariance_m2[i] = gaussian::covariance_from_scale_rotation(s, q);
+        p.covariance_m2[i] = covariance_from_scale_rotation(s, q);
         auto inside = [&](int k) { return k >= margin && k < per_axis - margin; };
         if (inside(a) && inside(b) && inside(c)) lattice.interior.push_back(static_cast<Index>(i));
       }

@@ -1,7 +1,7 @@
-// Pins gaussian/covariance.h: Sigma = R S S^T R^T from scale and (unnormalised) quaternion, and the
+// Pins core/covariance.h: Sigma = R S S^T R^T from scale and (unnormalised) quaternion, and the
 // canonical inverse (descending scales, det R = +1, w >= 0), round trip on random SPD matrices
 // including nearly degenerate and repeated eigenvalues.
-#include "gaussian/covariance.h"
+#include "core/covariance.h"
 
 #include <gtest/gtest.h>
 

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "core/errors.h"
-#include "gaussian/covariance.h"
+#include "core/covariance.h"
 #include "io/case_reader.h"
 
 namespace gsph::gaussian {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "gaussian/covariance.h"
+#include "core/covariance.h"
 #include "io/ply_reader.h"
 #include "io/ply_writer.h"
 #include "ply_test_cloud.h"
@@ -84,7 +84,7 @@ TEST(PlyConvert, WritesASimulatedFrame) {
   p.resize(3);
   for (std::size_t i = 0; i < 3; ++i) {
     p.position_m[i] = Vec3(0.125 * i, -0.5, 2.0);
-    p.covariance_m2[i] = gaussian::covariance_from_scale_rotation(
+    p.covariance_m2[i] = covariance_from_scale_rotation(
         Vec3(0.01, 0.02, 0.03 + 0.01 * i), Eigen::Quaterniond(1, 0.1 * i, 0.2, 0.3));
     p.opacity[i] = 0.25 * (i + 1);
     for (int k = 0; k < 12; ++k) p.sh_coefficients[12 * i + k] = 0.125f * k - 0.5f * i;

@@ -1,11 +1,11 @@
-#include "gaussian/covariance.h"
+#include "core/covariance.h"
 
 #include <cmath>
 #include <limits>
 
 #include "core/errors.h"
 
-namespace gsph::gaussian {
+namespace gsph {
 
 Mat3 covariance_from_scale_rotation(const Vec3& scale_m, const Eigen::Quaterniond& rotation) {
   const double norm = rotation.norm();
@@ -63,4 +63,4 @@ Mat3 covariance_sqrt(const Mat3& covariance_m2) {
   return eigen.eigenvectors() * root.asDiagonal() * eigen.eigenvectors().transpose();
 }
 
-}  // namespace gsph::gaussian
+}  // namespace gsph

@@ -3,7 +3,7 @@
 #pragma once
 #include "core/types.h"
 
-namespace gsph::gaussian {
+namespace gsph {
 
 // A Gaussian's shape in activated form: standard deviations along its axes (m) and the rotation
 // taking the axes to world, as a unit quaternion (w, x, y, z).
@@ -32,4 +32,4 @@ Eigen::Quaterniond canonical_quaternion(const Eigen::Quaterniond& q);
 // Symmetric square root Sigma^(1/2) (1-sigma ellipsoid axes scaled by the standard deviations).
 Mat3 covariance_sqrt(const Mat3& covariance_m2);
 
-}  // namespace gsph::gaussian
+}  // namespace gsph
