@@ -9,4 +9,4 @@ add_library(gsph_render
   png_image.cpp
   render_settings.cpp
 )
-target_link_libraries(gsph_render PUBLIC gsph_core gsph_gaussian gsph_io PNG::PNG)
+target_link_libraries(gsph_render PUBLIC gsph_core gsph_gaussian gsph_io PNG::PNG nlohmann_json::nlohmann_json)

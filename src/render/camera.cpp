@@ -5,11 +5,11 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 
 #include "core/errors.h"
-#include "io/case_reader.h"
 
 namespace gsph::render {
 
@@ -95,7 +95,13 @@ NerfSyntheticCameras read_nerf_synthetic_cameras(const std::string& path) {
 }
 
 NerfSyntheticCameras parse_nerf_synthetic_cameras(std::string_view text, const std::string& path) {
-  const nlohmann::json root = io::parse_json_text(text, path);
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double (1e999)
+    throw InputError(path + ": not valid JSON: " + e.what());
+  }
   if (!root.is_object()) throw InputError(path, "", "a JSON object", root.dump().substr(0, 60));
   NerfSyntheticCameras cameras;
   const nlohmann::json& angle = require(root, "camera_angle_x", path, "", "a number in (0, pi)");
