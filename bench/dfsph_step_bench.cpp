@@ -10,6 +10,7 @@
 #include <fstream>
 #include <string>
 
+#include "output/case_file.h"
 #include "sim/simulation.h"
 
 namespace {
@@ -83,7 +84,7 @@ void BM_ReferenceDamBreakStep(benchmark::State& state) {
   const long across = state.range(0);
   const std::string name = across == 19 ? "dam_break_7k" : across == 39 ? "dam_break_59k" : "dam_break_118k";
   const gsph::sim::CaseSettings settings =
-      gsph::sim::load_case(std::string(GSPH_SOURCE_DIR) + "/cases/bench/" + name + ".json", {});
+      gsph::output::load_run_case(std::string(GSPH_SOURCE_DIR) + "/cases/bench/" + name + ".json", {}).physics;
   gsph::sim::Simulation simulation(settings);
   while (simulation.time_s() < 0.1) simulation.step();
   time_steps(state, simulation);

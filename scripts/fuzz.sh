@@ -13,10 +13,10 @@ shift 2
 # Only the sources the reader needs: a fuzz build stays a few files, not the whole project.
 case "$name" in
   ply_reader) sources=(src/io/ply_reader.cpp src/io/ply_header.cpp src/core/errors.cpp) ;;
-  case_file) sources=(src/sim/case_settings.cpp src/io/case_reader.cpp src/core/errors.cpp
+  case_file) sources=(src/output/case_file.cpp src/sim/case_settings.cpp src/render/render_settings.cpp
+                      src/render/camera.cpp src/io/case_reader.cpp src/core/errors.cpp
                       src/core/settings_fields.cpp) ;;
-  transforms) sources=(src/render/camera.cpp src/io/case_reader.cpp src/core/errors.cpp
-                       src/core/settings_fields.cpp) ;;
+  transforms) sources=(src/render/camera.cpp src/core/errors.cpp src/core/settings_fields.cpp) ;;
   *) echo "fuzz.sh: unknown target '$name' (ply_reader, case_file, transforms)" >&2; exit 2 ;;
 esac
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ missing; run scripts/deps.sh" >&2; exit 2; }

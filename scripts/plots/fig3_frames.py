@@ -3,7 +3,7 @@
 (frames/NNNN.png) with the simulated time under each. The time of PNG k follows the run's frame
 schedule (src/sim/run_case.cpp: an output frame at step 0 and when output.frame_interval_steps
 divides the step, or when the time passes the next multiple of output.frame_interval_s;
-src/app/png_frame_sink.cpp: a PNG at an output frame at least render.frame_interval_steps after the
+src/output/png_frame_sink.cpp: a PNG at an output frame at least render.frame_interval_steps after the
 last PNG), replayed over the run's stats.csv (step,time_s,dt_s,...) and checked against the
 number of PNGs; without stats.csv or on a mismatch the frames are labelled by index.
 Usage: fig3_frames.py RUN_DIR [--count 6] [--out results/fig3_frames.png]"""

@@ -4,8 +4,7 @@ add_executable(gsph
   validate_command.cpp
   info_command.cpp
   render_command.cpp
-  png_frame_sink.cpp
   fill_command.cpp
   run_command.cpp
 )
-target_link_libraries(gsph PRIVATE gsph_render gsph_cases gsph_sim gsph_io CLI11::CLI11)
+target_link_libraries(gsph PRIVATE gsph_output gsph_render gsph_cases gsph_sim gsph_io CLI11::CLI11)

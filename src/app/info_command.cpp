@@ -11,7 +11,7 @@
 #include "core/errors.h"
 #include "io/case_reader.h"
 #include "io/run_archive.h"
-#include "sim/case_settings.h"
+#include "output/case_file.h"
 
 namespace gsph::app {
 
@@ -173,7 +173,7 @@ std::string describe_run_archive(const std::string& path) {
 
 int run_info(const InfoOptions& options) {
   if (options.case_reference) {
-    sim::CaseSettings defaults;
+    output::RunCase defaults;
     io::FieldDescriber describer;
     visit_fields(describer, defaults);
     std::cout << io::describe_as_markdown(describer.rows());

@@ -5,13 +5,16 @@
 
 #include <optional>
 
-#include "app/png_frame_sink.h"
 #include "core/errors.h"
+#include "output/archive_frame_sink.h"
+#include "output/case_file.h"
+#include "output/png_frame_sink.h"
+#include "output/run_checkpoint.h"
+#include "output/vtk_frame_sink.h"
 #include "sim/case_settings.h"
 #include "sim/run_case.h"
 #include "sim/scene_fluid.h"
 #include "sim/simulation.h"
-#include "sim/vtk_frame_sink.h"
 
 namespace gsph::app {
 
@@ -56,7 +59,8 @@ int run_run(const RunCommandOptions& options) {
   if (resume && !std::filesystem::exists(options.resume_dir + "/run.h5"))
     throw InputError(options.resume_dir, "--resume", "a run directory with run.h5", "no run.h5 there");
   nlohmann::json effective;
-  sim::CaseSettings settings = sim::load_case(case_file, options.overrides, &effective);
+  output::RunCase run_case = output::load_run_case(case_file, options.overrides, &effective);
+  sim::CaseSettings& settings = run_case.physics;
   // The run directory's case.json must work from there (for --resume): store the scene's path
   // resolved against the case file it was written in.
   if (!resume && !settings.scene.ply.empty()) {
@@ -67,23 +71,27 @@ int run_run(const RunCommandOptions& options) {
                               : options.output_dir.empty() ? "runs/" + case_name_of(case_file)
                                                            : options.output_dir;
   sim::Simulation simulation = make_simulation(settings, case_file);
-  sim::VtkFrameSink vtk(resume ? case_name_of(options.resume_dir) : case_name_of(case_file),
-                        settings.fluid.rest_density_kg_m3);
   sim::RunOptions run_options;
+  // The sinks in the order their files were always written: VTK, PNG, then the archive.
+  output::VtkFrameSink vtk(resume ? case_name_of(options.resume_dir) : case_name_of(case_file),
+                           settings.fluid.rest_density_kg_m3);
+  output::ArchiveFrameSink archive;
   run_options.run_dir = run_dir;
   run_options.sinks = {&vtk};
-  std::optional<PngFrameSink> png;
-  if (settings.render.enabled) {
-    png.emplace(settings.render, std::filesystem::path(case_file).parent_path().string());
+  std::optional<output::PngFrameSink> png;
+  if (run_case.render.enabled) {
+    png.emplace(run_case.render, std::filesystem::path(case_file).parent_path().string());
     run_options.sinks.push_back(&*png);
   }
+  run_options.sinks.push_back(&archive);
+  run_options.output = run_case.output;
   run_options.show_progress = !options.quiet;
-  run_options.resume = resume;
   run_options.handle_interrupts = true;
   std::fprintf(stderr, "%s: %zu fluid particles, %zu boundary particles -> %s%s\n",
                case_file.c_str(), simulation.fluid().size(),
                simulation.boundary() ? simulation.boundary()->size() : 0, run_dir.c_str(),
                resume ? " (resumed)" : "");
+  if (resume) run_options.resume = output::resume_from_archive(run_dir, simulation);
   const sim::RunRecord record = sim::run_simulation(simulation, effective, run_options);
   std::printf("%s\n", record.summary.dump(2).c_str());
   if (record.summary.value("status", "") == "interrupted") {

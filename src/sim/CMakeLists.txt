@@ -6,8 +6,6 @@ add_library(gsph_sim
   covariance_hook.cpp
   run_directory.cpp
   run_case.cpp
-  run_checkpoint.cpp
-  vtk_frame_sink.cpp
   scene_fluid.cpp
 )
-target_link_libraries(gsph_sim PUBLIC gsph_sph gsph_io gsph_reference gsph_gaussian gsph_render)
+target_link_libraries(gsph_sim PUBLIC gsph_sph gsph_io gsph_reference gsph_gaussian)

@@ -28,6 +28,11 @@ CaseSettings read_case(const nlohmann::json& root, const std::string& file) {
   if (!root.is_object()) throw InputError(file, "", "a JSON object at the top level", root.dump());
   CaseSettings s;
   io::read_settings(root, file, "", s);
+  check_case(s, file);
+  return s;
+}
+
+void check_case(const CaseSettings& s, const std::string& file) {
   const double r = s.fluid.particle_radius_m;
   for (std::size_t k = 0; k < s.fluid_blocks.size(); ++k) {
     const FluidBlockSettings& b = s.fluid_blocks[k];
@@ -59,7 +64,6 @@ CaseSettings read_case(const nlohmann::json& root, const std::string& file) {
       throw InputError(file, key, "static boxes only with boundary.model \"akinci2012\"",
                        "a static box with another model");
   }
-  render::require_usable_camera(s.render.camera, file, "render.camera");
   const sph::TimeStepSettings& t = s.time.step;
   if (t.min_dt_s > t.max_dt_s)
     throw InputError(file, "time.min_dt_s", "a value <= time.max_dt_s = " + std::to_string(t.max_dt_s),
@@ -70,17 +74,6 @@ CaseSettings read_case(const nlohmann::json& root, const std::string& file) {
   if (s.solver.divergence.min_iterations > s.solver.divergence.max_iterations)
     throw InputError(file, "solver.divergence.min_iterations", "a value <= max_iterations",
                      std::to_string(s.solver.divergence.min_iterations));
-  return s;
-}
-
-CaseSettings load_case(const std::string& path, const std::vector<std::string>& overrides,
-                       nlohmann::json* effective) {
-  nlohmann::json root = io::parse_json_file(path);
-  if (!root.is_object()) throw InputError(path, "", "a JSON object at the top level", root.dump());
-  for (const std::string& assignment : overrides) io::apply_override(root, assignment);
-  CaseSettings s = read_case(root, path);
-  if (effective != nullptr) *effective = io::write_settings(s);
-  return s;
 }
 
 double support_radius_m(const FluidSettings& fluid) {

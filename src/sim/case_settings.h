@@ -1,6 +1,8 @@
-// The case file: every setting of one simulation, as plain structs whose visit_fields functions
-// list the JSON keys once (reader, writer of the effective case.json and --set overrides).
-// A new section is one member of CaseSettings plus one v.section(...) line in its visit_fields.
+// The physics of a case file: every setting of one simulation, as plain structs whose
+// visit_fields functions list the JSON keys once (reader, writer of the effective case.json and
+// --set overrides). A new section is one member of CaseSettings plus one v.section(...) line in
+// its visit_fields. The case file's other sections (output, render) belong to the layers above
+// sim; output/case_file.h reads the whole file.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,7 +12,6 @@
 #include "core/types.h"
 #include "gaussian/covariance_update.h"
 #include "reference/direct_density_solve.h"
-#include "render/render_settings.h"
 #include "sim/divergence_guard.h"
 #include "sim/scene_fluid.h"
 #include "sph/boundary_aabb.h"
@@ -134,25 +135,6 @@ void visit_fields(V& v, SolverSettings& s) {
   v.section("direct", s.direct);
 }
 
-struct OutputSettings {
-  double frame_interval_s = 0.04;   // 25 frames per simulated second
-  int frame_interval_steps = 0;     // if > 0, a frame every this many steps instead
-  int residual_history_step = -1;   // record both solves' per-iteration errors at this step
-  int residual_history_interval_steps = 0;  // and every this many steps (0 = never)
-  int stats_flush_interval_steps = 100;     // rewrite stats.csv at least this often
-};
-
-template <class V>
-void visit_fields(V& v, OutputSettings& s) {
-  v.number("frame_interval_s", s.frame_interval_s, Range::positive(), "s of simulated time");
-  v.integer("frame_interval_steps", s.frame_interval_steps, Range::closed(0, 1e9), "steps");
-  v.integer("residual_history_step", s.residual_history_step, Range::closed(-1, 1e9), "step");
-  v.integer("residual_history_interval_steps", s.residual_history_interval_steps,
-            Range::closed(0, 1e9), "steps");
-  v.integer("stats_flush_interval_steps", s.stats_flush_interval_steps, Range::closed(1, 1e9),
-            "steps");
-}
-
 struct CaseSettings {
   std::string description;  // what the case is and where it comes from (paper, derivation)
   FluidSettings fluid;
@@ -161,15 +143,15 @@ struct CaseSettings {
   SolverSettings solver;
   BoundarySettings boundary;
   std::vector<FluidBlockSettings> fluid_blocks;
-  OutputSettings output;
   GuardSettings guard;
   gaussian::CovarianceSettings covariance;  // Sigma from the SPH velocity gradient (the paper)
   SceneSettings scene;            // a 3DGS scene as the fluid (instead of fluid_blocks)
-  render::RenderSettings render;  // PNG frames of the Gaussians during the run
 };
 
-template <class V>
-void visit_fields(V& v, CaseSettings& s) {
+// `after_fluid_blocks(v)` visits the sections of the layers above that the case file lists
+// there (the run's "output"), so that the case reference keeps its order.
+template <class V, class Visit>
+void visit_fields(V& v, CaseSettings& s, Visit&& after_fluid_blocks) {
   v.text("description", s.description, "what the case is and its source");
   v.section("fluid", s.fluid);
   v.vec3("gravity_m_s2", s.gravity_m_s2, Range::any(), "m/s^2");
@@ -177,21 +159,22 @@ void visit_fields(V& v, CaseSettings& s) {
   v.section("solver", s.solver);
   v.section("boundary", s.boundary);
   v.list("fluid_blocks", s.fluid_blocks);
-  v.section("output", s.output);
+  after_fluid_blocks(v);
   v.section("guard", s.guard);
   v.section("covariance", s.covariance);
   v.section("scene", s.scene);
-  v.section("render", s.render);
 }
 
-// Reads a case from JSON (InputError naming `file` and the key on any problem) and checks the
-// relations a single field cannot (min < max, blocks inside the container, ...).
-CaseSettings read_case(const nlohmann::json& root, const std::string& file);
+template <class V>
+void visit_fields(V& v, CaseSettings& s) {
+  visit_fields(v, s, [](V&) {});
+}
 
-// parse_json_file + every `--set key.path=value` + read_case. `effective` (if given) receives the
-// JSON of the settings actually used (defaults filled in), for the run directory's case.json.
-CaseSettings load_case(const std::string& path, const std::vector<std::string>& overrides,
-                       nlohmann::json* effective = nullptr);
+// Reads the physics sections from JSON (InputError naming `file` and the key on any problem; a
+// whole case file is read by output/case_file.h) and checks them with check_case.
+CaseSettings read_case(const nlohmann::json& root, const std::string& file);
+// The relations a single field cannot check (min < max, blocks inside the container, ...).
+void check_case(const CaseSettings& settings, const std::string& file);
 
 // The support radius h = support_radius_factor * r and the particle mass rho0 (2r)^3.
 double support_radius_m(const FluidSettings& fluid);

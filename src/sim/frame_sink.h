@@ -1,23 +1,21 @@
-// The interface through which a run hands its frames to writers (VTK series, HDF5 archive, PNG
-// renderer). The run loop calls begin() once, write_frame() for frame 0 (the initial state) and
-// every output interval, and finish() once at the end, also when the run stopped with an error.
-// A sink keeps its files valid after every write_frame (atomic writes or flushed appends).
+// The interface through which a run hands its frames to writers (the sinks of src/output/: VTK
+// series, HDF5 archive with its checkpoint, PNG renderer). The run loop calls begin() once,
+// write_frame() for frame 0 (the initial state) and every output interval, interrupted() when a
+// signal stops the run between frames, and finish() once at the end, also when the run stopped
+// with an error. A sink keeps its files valid after every write_frame (atomic writes or flushed
+// appends).
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/particle_set.h"
+#include "sim/simulation.h"
 #include "sim/step_stats.h"
 #include "sph/boundary_akinci2012.h"
 
 namespace gsph::sim {
 
-struct FrameInfo {
-  int frame = 0;     // 0 = the initial state
-  long step = 0;     // steps done when the frame was taken
-  double time_s = 0;
-};
 
 struct RunInfo {
   std::string run_dir;            // the run directory (exists; sinks put their files inside)
@@ -41,6 +39,26 @@ struct RunRecord {
   nlohmann::json summary;        // the content of summary.json
 };
 
+// The run loop's own state that a resumed run needs besides the simulation's.
+struct RunLoopState {
+  int frames_written = 0;
+  double next_frame_time_s = 0;
+};
+
+// Where the run stands after a frame or at an interrupt: what a checkpoint stores.
+struct RunState {
+  const Simulation& simulation;
+  const RunRecord& record;  // the steps and histories so far
+  RunLoopState loop;        // frames_written counts the frame just written
+};
+
+struct FrameInfo {
+  int frame = 0;     // 0 = the initial state
+  long step = 0;     // steps done when the frame was taken
+  double time_s = 0;
+  const RunState* run = nullptr;  // the run at this frame (set by the run loop)
+};
+
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
@@ -49,6 +67,8 @@ class FrameSink {
   // are those of the last step (densities at its start positions).
   virtual void write_frame(const FrameInfo& frame, const ParticleSet& fluid,
                            const sph::BoundaryParticles* boundary) = 0;
+  // A signal stopped the run between frames; `run` is what `gsph run --resume` continues from.
+  virtual void interrupted(const RunState& /*run*/) {}
   virtual void finish(const RunRecord& /*record*/) {}
 };
 

@@ -8,9 +8,6 @@
 #include "core/errors.h"
 #include "core/interrupt.h"
 #include "core/progress.h"
-#include "core/version.h"
-#include "io/hdf5_file.h"
-#include "sim/run_checkpoint.h"
 #include "sim/run_directory.h"
 #include "sph/time_step.h"
 
@@ -96,58 +93,36 @@ nlohmann::json make_summary(const Simulation& simulation, const RunRecord& recor
   return s;
 }
 
-std::string library_versions() {
-  return "HDF5 " + io::h5::library_version() + ", Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
-         std::to_string(EIGEN_MAJOR_VERSION) + "." + std::to_string(EIGEN_MINOR_VERSION) +
-         ", nlohmann_json " + std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-         std::to_string(NLOHMANN_JSON_VERSION_MINOR) + "." + std::to_string(NLOHMANN_JSON_VERSION_PATCH);
-}
-
 }  // namespace
 
 RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective_case,
                          const RunOptions& options) {
   const CaseSettings& settings = simulation.settings();
-  const OutputSettings& out = settings.output;
+  const OutputSettings& out = options.output;
   const auto start = std::chrono::steady_clock::now();
   auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
   RunRecord record;
-  const bool archive_on = options.write_archive && !options.run_dir.empty();
-  std::optional<io::RunArchive> archive;
   RunLoopState loop{0, out.frame_interval_s};
   RunInfo run_info{options.run_dir, effective_case};
   if (options.resume) {
-    const std::string path = options.run_dir + "/run.h5";
-    loop = restore_checkpoint(simulation, io::read_checkpoint(path));
-    record.steps = steps_from_table(io::read_table(path, "/stats"), path);
-    for (long step : io::read_archive_summary(path).convergence_steps)
-      record.histories.push_back(history_from_table(
-          step, io::read_table(path, "/convergence/step_" + std::to_string(step)), path));
-    std::erase_if(record.steps, [&](const StepStats& st) { return st.step > simulation.step_count(); });
-    std::erase_if(record.histories, [&](const ResidualHistory& h) { return h.step > simulation.step_count(); });
-    archive.emplace(io::RunArchive::resume(options.run_dir));
+    loop = options.resume->loop;
+    record.steps = options.resume->record.steps;
+    record.histories = options.resume->record.histories;
     run_info.resume_time_s = simulation.time_s();
     run_info.resume_step = simulation.step_count();
   } else if (!options.run_dir.empty()) {
     open_run_directory(options.run_dir, effective_case);
-    if (archive_on)
-      archive.emplace(options.run_dir,
-                      io::ArchiveProvenance{effective_case.dump(2), project_version(),
-                                            library_versions()});
   }
   for (FrameSink* sink : options.sinks) sink->begin(run_info);
   int& frame = loop.frames_written;
   auto write_frame = [&] {
-    const FrameInfo info{frame, simulation.step_count(), simulation.time_s()};
+    const RunState run{simulation, record, {frame + 1, loop.next_frame_time_s}};
+    const FrameInfo info{frame, simulation.step_count(), simulation.time_s(), &run};
     for (FrameSink* sink : options.sinks)
       sink->write_frame(info, simulation.fluid(), simulation.boundary());
     ++frame;
-    if (archive)
-      archive->add_frame(simulation.time_s(), simulation.step_count(), simulation.fluid(),
-                         stats_table(record.steps), history_tables(record.histories),
-                         make_checkpoint(simulation, loop));
   };
   auto finish = [&](const std::string& status, const std::string& message) {
     record.summary = make_summary(simulation, record, status, message, frame, wall());
@@ -198,9 +173,8 @@ RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective
         write_run_files(options.run_dir, record);
       }
       if (options.handle_interrupts && interrupt_requested()) {
-        if (archive)
-          archive->update(stats_table(record.steps), history_tables(record.histories),
-                          make_checkpoint(simulation, loop));
+        const RunState run{simulation, record, loop};
+        for (FrameSink* sink : options.sinks) sink->interrupted(run);
         finish("interrupted", "signal " + std::to_string(interrupt_signal()) + " at step " +
                                   std::to_string(simulation.step_count()) +
                                   "; continue with gsph run --resume " + options.run_dir);

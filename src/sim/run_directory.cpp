@@ -1,13 +1,57 @@
 #include "sim/run_directory.h"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "core/errors.h"
 #include "io/atomic_file.h"
-#include "sim/run_checkpoint.h"
 
 namespace gsph::sim {
+
+const std::vector<std::string>& stats_columns() {
+  static const std::vector<std::string> columns = {
+      "step", "time_s", "dt_s", "divergence_iterations", "divergence_error_percent",
+      "divergence_converged", "density_iterations", "density_error_percent", "density_converged",
+      "max_speed_m_s", "cfl_number", "divergence_initial_error_percent",
+      "density_initial_error_percent", "density_error_after_step_percent",
+      "max_density_error_after_step_percent", "divergence_error_after_step_percent",
+      "stretch_limited_gaussians"};
+  return columns;
+}
+
+std::vector<double> stats_row(const StepStats& s) {
+  return {static_cast<double>(s.step), s.time_s, s.dt_s,
+          static_cast<double>(s.divergence.iterations), s.divergence.final_error_percent,
+          s.divergence.converged ? 1.0 : 0.0, static_cast<double>(s.density.iterations),
+          s.density.final_error_percent, s.density.converged ? 1.0 : 0.0,
+          s.max_speed_m_s, s.cfl_number, s.divergence.initial_error_percent,
+          s.density.initial_error_percent, s.after_step.mean_compression_percent,
+          s.after_step.max_compression_percent, s.after_step.mean_divergence_percent,
+          static_cast<double>(s.stretch_limited)};
+}
+
+StepStats step_from_stats_row(const std::vector<double>& r) {
+  StepStats s;
+  s.step = std::lround(r[0]);
+  s.time_s = r[1];
+  s.dt_s = r[2];
+  s.divergence.iterations = static_cast<int>(r[3]);
+  s.divergence.final_error_percent = r[4];
+  s.divergence.converged = r[5] != 0;
+  s.density.iterations = static_cast<int>(r[6]);
+  s.density.final_error_percent = r[7];
+  s.density.converged = r[8] != 0;
+  s.max_speed_m_s = r[9];
+  s.cfl_number = r[10];
+  s.divergence.initial_error_percent = r[11];
+  s.density.initial_error_percent = r[12];
+  s.after_step.mean_compression_percent = r[13];
+  s.after_step.max_compression_percent = r[14];
+  s.after_step.mean_divergence_percent = r[15];
+  s.stretch_limited = std::lround(r[16]);
+  return s;
+}
 
 void open_run_directory(const std::string& run_dir, const nlohmann::json& effective_case) {
   std::error_code error;
@@ -18,13 +62,14 @@ void open_run_directory(const std::string& run_dir, const nlohmann::json& effect
 }
 
 std::string stats_csv(const RunRecord& record) {
-  const io::Table table = stats_table(record.steps);  // one column list for the CSV and the archive
+  const std::vector<std::string>& columns = stats_columns();
   std::string out;
-  for (std::size_t c = 0; c < table.columns.size(); ++c)
-    out += (c ? "," : "") + table.columns[c];
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    out += (c ? "," : "") + columns[c];
   out += '\n';
   char cell[40];
-  for (const std::vector<double>& row : table.rows) {
+  for (const StepStats& step : record.steps) {
+    const std::vector<double> row = stats_row(step);
     for (std::size_t c = 0; c < row.size(); ++c) {
       // time_s and dt_s in full precision (they accumulate); the rest to 9 digits.
       std::snprintf(cell, sizeof cell, c == 1 || c == 2 ? "%s%.17g" : "%s%.9g", c ? "," : "", row[c]);

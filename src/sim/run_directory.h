@@ -5,6 +5,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "sim/frame_sink.h"
 
@@ -13,8 +14,14 @@ namespace gsph::sim {
 // Creates the directory (and parents) and writes case.json; InputError if that is not possible.
 void open_run_directory(const std::string& run_dir, const nlohmann::json& effective_case);
 
-// stats.csv: the columns of the archive's /stats table (sim/run_checkpoint.cpp), one row per step;
-// the solves' predicted errors and the errors measured on the state each step left.
+// stats.csv's columns (also those of the run archive's /stats table): the solves' predicted errors
+// and the errors measured on the state each step left.
+const std::vector<std::string>& stats_columns();
+// One step as a row of stats_columns(), and back.
+std::vector<double> stats_row(const StepStats& step);
+StepStats step_from_stats_row(const std::vector<double>& row);
+
+// stats.csv: a header of stats_columns(), then one row per step.
 std::string stats_csv(const RunRecord& record);
 // residual_history.csv: step,solve,iteration,error_percent (iteration 1 = after the first).
 std::string residual_history_csv(const RunRecord& record);

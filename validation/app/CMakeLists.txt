@@ -1,7 +1,7 @@
 # The app is an executable: its command functions are compiled into the test directly.
 gsph_add_test(app_test
   SOURCES info_command_test.cpp ${GSPH_SOURCE_DIR}/src/app/info_command.cpp
-  LIBS gsph_io)
+  LIBS gsph_io gsph_output)
 
 # The malformed-input corpus: every file through the real `gsph`, exit code 2 and a named problem.
 add_test(NAME BadInputs.CorpusRejectedWithExitCode2

@@ -26,7 +26,7 @@ add_library(gsph_cases
   viscous_shear_wave.cpp
 )
 target_include_directories(gsph_cases PUBLIC ${GSPH_SOURCE_DIR})
-target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian gsph_sim gsph_render)
+target_link_libraries(gsph_cases PUBLIC gsph_sph gsph_io gsph_gaussian gsph_sim gsph_render gsph_output)
 # The shipped scenes, for the cases that run on the real donut scene.
 target_compile_definitions(gsph_cases PRIVATE GSPH_SCENES_DIR="${GSPH_SOURCE_DIR}/cases/scenes")
 # The shipped case files (cases/*.json) that the fluid validation cases run.

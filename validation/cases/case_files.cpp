@@ -1,5 +1,7 @@
 #include "validation/cases/case_files.h"
 
+#include "output/case_file.h"
+
 namespace gsph::validation {
 
 std::string case_file_path(const std::string& name) {
@@ -8,7 +10,7 @@ std::string case_file_path(const std::string& name) {
 
 sim::CaseSettings load_shipped_case(const std::string& name,
                                     const std::vector<std::string>& overrides) {
-  return sim::load_case(case_file_path(name), overrides);
+  return output::load_run_case(case_file_path(name), overrides).physics;
 }
 
 double kinetic_energy_j(const ParticleSet& particles) {

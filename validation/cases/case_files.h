@@ -11,7 +11,7 @@ namespace gsph::validation {
 // cases/<name>.json in the source tree.
 std::string case_file_path(const std::string& name);
 
-// load_case(case_file_path(name), overrides).
+// The physics of output::load_run_case(case_file_path(name), overrides).
 sim::CaseSettings load_shipped_case(const std::string& name,
                                     const std::vector<std::string>& overrides = {});
 

@@ -11,5 +11,5 @@ function(gsph_add_fuzz_replay name)
 endfunction()
 
 gsph_add_fuzz_replay(ply_reader LIBS gsph_io)
-gsph_add_fuzz_replay(case_file LIBS gsph_sim)
+gsph_add_fuzz_replay(case_file LIBS gsph_output)
 gsph_add_fuzz_replay(transforms LIBS gsph_render)

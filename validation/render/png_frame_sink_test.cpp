@@ -1,7 +1,7 @@
-// Pins app/png_frame_sink.h: during a run the renderer writes frames/NNNN.png every
+// Pins output/png_frame_sink.h: during a run the renderer writes frames/NNNN.png every
 // frame_interval_steps steps, advances the orbit camera per frame, and at the end makes
 // frames.mp4 with ffmpeg, or leaves a note when ffmpeg is missing.
-#include "app/png_frame_sink.h"
+#include "output/png_frame_sink.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "render/png_image.h"
 #include "scene_builders.h"
 
-namespace gsph::app {
+namespace gsph::output {
 namespace {
 
 ParticleSet small_scene() {
@@ -74,4 +74,4 @@ TEST(PngFrameSink, MakesAVideoWhenFfmpegIsInstalled) {
 }
 
 }  // namespace
-}  // namespace gsph::app
+}  // namespace gsph::output

@@ -55,8 +55,8 @@ TEST(DivergenceGuard, StopsTheHydrostaticColumnWhoseMirroredWallSolveDiverges) {
   // Measured: with the mirrored wall pressure at h = 6r the first density solve's error grows by
   // about 1.7x per iteration, to 1.2e24 % at its 100 iterations; the box clamp then pressed every
   // particle into the walls and the run went on at rest, with zero speed and zero error.
-  const CaseSettings settings = load_case(
-      validation::case_file_path("hydrostatic"),
+  const CaseSettings settings = validation::load_shipped_case(
+      "hydrostatic",
       {"fluid.support_radius_factor=6", "boundary.akinci2012.layers=3", "time.end_time_s=0.01"});
   Simulation simulation(settings);
   try {

@@ -9,22 +9,22 @@
 #include "core/interrupt.h"
 #include "io/case_reader.h"
 #include "io/run_archive.h"
-#include "sim/case_settings.h"
+#include "output/archive_frame_sink.h"
+#include "output/case_file.h"
+#include "output/run_checkpoint.h"
+#include "output/vtk_frame_sink.h"
 #include "sim/run_case.h"
 #include "sim/simulation.h"
-#include "sim/vtk_frame_sink.h"
 
 namespace gsph::sim {
 namespace {
 
 // The small dam break, coarsened (r = 1 cm), CFL time step (so the restored last dt matters),
 // a frame every 10 steps.
-CaseSettings short_dam_break(double end_time_s) {
-  nlohmann::json effective;
-  return load_case(std::string(GSPH_SOURCE_DIR) + "/cases/small_dam_break.json",
-                   {"fluid.particle_radius_m=0.01", "time.mode=cfl", "time.end_time_s=" + std::to_string(end_time_s),
-                    "output.frame_interval_steps=10"},
-                   &effective);
+output::RunCase short_dam_break(double end_time_s) {
+  return output::load_run_case(std::string(GSPH_SOURCE_DIR) + "/cases/small_dam_break.json",
+                               {"fluid.particle_radius_m=0.01", "time.mode=cfl",
+                                "time.end_time_s=" + std::to_string(end_time_s), "output.frame_interval_steps=10"});
 }
 
 std::string fresh_dir(const std::string& name) {
@@ -33,15 +33,18 @@ std::string fresh_dir(const std::string& name) {
   return dir.string();
 }
 
-RunRecord run(Simulation& simulation, const std::string& dir, bool resume) {
-  VtkFrameSink vtk("restart", simulation.settings().fluid.rest_density_kg_m3);
+// The sinks of `gsph run` without the renderer: the VTK series and the archive with its checkpoints.
+RunRecord run(Simulation& simulation, const output::RunCase& run_case, const std::string& dir, bool resume) {
+  output::VtkFrameSink vtk("restart", simulation.settings().fluid.rest_density_kg_m3);
+  output::ArchiveFrameSink archive;
   RunOptions options;
   options.run_dir = dir;
-  options.sinks = {&vtk};
+  options.sinks = {&vtk, &archive};
+  options.output = run_case.output;
   options.show_progress = false;
-  options.resume = resume;
   options.handle_interrupts = true;
-  return run_simulation(simulation, io::write_settings(simulation.settings()), options);
+  if (resume) options.resume = output::resume_from_archive(dir, simulation);
+  return run_simulation(simulation, io::write_settings(run_case), options);
 }
 
 template <class T>
@@ -68,14 +71,17 @@ class Restart : public ::testing::Test {
 
 TEST_F(Restart, ResumeAtAFrameIsBitwiseIdentical) {
   const std::string whole_dir = fresh_dir("whole");
-  Simulation whole(short_dam_break(0.1));
-  run(whole, whole_dir, false);
+  const output::RunCase whole_case = short_dam_break(0.1);
+  Simulation whole(whole_case.physics);
+  run(whole, whole_case, whole_dir, false);
 
   const std::string dir = fresh_dir("split");
-  Simulation first(short_dam_break(0.05));
-  run(first, dir, false);
-  Simulation second(short_dam_break(0.1));
-  const RunRecord record = run(second, dir, true);
+  const output::RunCase first_case = short_dam_break(0.05);
+  Simulation first(first_case.physics);
+  run(first, first_case, dir, false);
+  const output::RunCase second_case = short_dam_break(0.1);
+  Simulation second(second_case.physics);
+  const RunRecord record = run(second, second_case, dir, true);
 
   EXPECT_EQ(second.step_count(), whole.step_count());
   EXPECT_EQ(second.time_s(), whole.time_s());
@@ -90,16 +96,18 @@ TEST_F(Restart, ResumeAtAFrameIsBitwiseIdentical) {
 
 TEST_F(Restart, InterruptBetweenFramesCheckpointsAndResumes) {
   const std::string whole_dir = fresh_dir("whole_for_interrupt");
-  Simulation whole(short_dam_break(0.1));
-  run(whole, whole_dir, false);
+  const output::RunCase whole_case = short_dam_break(0.1);
+  Simulation whole(whole_case.physics);
+  run(whole, whole_case, whole_dir, false);
 
   const std::string dir = fresh_dir("interrupted");
-  Simulation first(short_dam_break(0.1));
+  const output::RunCase first_case = short_dam_break(0.1);
+  Simulation first(first_case.physics);
   // Step 17 is between the frames at steps 10 and 20: the checkpoint must not need a frame.
   first.post_step_hooks.push_back([](const PostStepContext& c) {
     if (c.step == 17) request_interrupt_for_testing(2);
   });
-  const RunRecord interrupted = run(first, dir, false);
+  const RunRecord interrupted = run(first, first_case, dir, false);
   EXPECT_EQ(interrupted.summary.value("status", ""), "interrupted");
   EXPECT_EQ(first.step_count(), 17);
   EXPECT_LT(first.step_count(), whole.step_count());
@@ -108,8 +116,9 @@ TEST_F(Restart, InterruptBetweenFramesCheckpointsAndResumes) {
   EXPECT_EQ(at_stop.frame_steps, (std::vector<long>{0, 10}));
 
   clear_interrupt();
-  Simulation second(short_dam_break(0.1));
-  run(second, dir, true);
+  const output::RunCase second_case = short_dam_break(0.1);
+  Simulation second(second_case.physics);
+  run(second, second_case, dir, true);
   expect_same_state(second.fluid(), whole.fluid());
   const io::ArchiveSummary resumed = io::read_archive_summary(dir + "/run.h5");
   const io::ArchiveSummary reference = io::read_archive_summary(whole_dir + "/run.h5");

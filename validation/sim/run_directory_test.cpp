@@ -14,6 +14,7 @@
 #include "core/errors.h"
 #include "sim/step_stats.h"
 #include "io/case_reader.h"
+#include "output/case_file.h"
 #include "sim/run_case.h"
 #include "sph/kernels.h"
 #include "validation/cases/case_files.h"
@@ -29,6 +30,15 @@ std::string read_text(const std::string& path) {
 }
 
 long count_lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
+
+RunOptions quiet_run(const output::RunCase& c, const std::string& dir, std::vector<FrameSink*> sinks = {}) {
+  RunOptions options;
+  options.run_dir = dir;
+  options.sinks = std::move(sinks);
+  options.output = c.output;
+  options.show_progress = false;
+  return options;
+}
 
 class CountingSink : public FrameSink {
  public:
@@ -46,15 +56,16 @@ TEST(RunDirectory, WritesCaseStatsHistoriesSummaryAndFrames) {
   const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/run_directory";
   std::filesystem::remove_all(dir);
   nlohmann::json effective;
-  const CaseSettings settings = load_case(validation::case_file_path("dam_break"),
+  const output::RunCase run_case = output::load_run_case(validation::case_file_path("dam_break"),
                                           {"time.end_time_s=0.02", "output.residual_history_step=3",
                                            "output.frame_interval_steps=10"},
                                           &effective);
-  Simulation simulation(settings);
+  Simulation simulation(run_case.physics);
   CountingSink sink;
-  const RunRecord record = run_simulation(simulation, effective, {dir, {&sink}, false});
+  const RunRecord record = run_simulation(simulation, effective, quiet_run(run_case, dir, {&sink}));
   const long steps = simulation.step_count();
   EXPECT_EQ(count_lines(read_text(dir + "/stats.csv")), steps + 1);  // header + one row per step
+  EXPECT_FALSE(std::filesystem::exists(dir + "/run.h5"));  // the archive is a sink (src/output/)
   EXPECT_EQ(io::parse_json_file(dir + "/case.json"), effective);
   EXPECT_EQ(io::parse_json_file(dir + "/summary.json")["status"], "completed");
   const std::string histories = read_text(dir + "/residual_history.csv");
@@ -76,15 +87,15 @@ class FirstFrameSink : public FrameSink {
 // rest density the constructor puts in as a placeholder.
 TEST(RunDirectory, FirstFrameCarriesSummationDensities) {
   nlohmann::json effective;
-  const CaseSettings settings =
-      load_case(validation::case_file_path("free_fall"), {"time.end_time_s=0.001"}, &effective);
-  Simulation simulation(settings);
+  const output::RunCase run_case =
+      output::load_run_case(validation::case_file_path("free_fall"), {"time.end_time_s=0.001"}, &effective);
+  Simulation simulation(run_case.physics);
   FirstFrameSink sink;
-  run_simulation(simulation, effective, {"", {&sink}, false});
+  run_simulation(simulation, effective, quiet_run(run_case, "", {&sink}));
   const ParticleSet& p = sink.first;
   ASSERT_GT(p.size(), 0u);
   // rho_i = sum_j m_j W(|x_i - x_j|) over every fluid particle (free_fall has no boundary).
-  const sph::Kernel kernel(settings.fluid.kernel, support_radius_m(settings.fluid));
+  const sph::Kernel kernel(run_case.physics.fluid.kernel, support_radius_m(run_case.physics.fluid));
   double max_relative_error = 0, min_density = p.density_kg_m3[0];
   for (std::size_t i = 0; i < p.size(); ++i) {
     double rho = 0;
@@ -95,7 +106,7 @@ TEST(RunDirectory, FirstFrameCarriesSummationDensities) {
   }
   EXPECT_LT(max_relative_error, 1e-12);  // summation order only
   // A corner of the block sees about an eighth of an interior neighbourhood: 0.61 rho0 here.
-  EXPECT_LT(min_density, 0.7 * settings.fluid.rest_density_kg_m3);
+  EXPECT_LT(min_density, 0.7 * run_case.physics.fluid.rest_density_kg_m3);
   // No pressure solve has run at t = 0, so there is no pressure yet.
   for (double pressure : p.pressure_pa) EXPECT_EQ(pressure, 0.0);
 }
@@ -105,13 +116,13 @@ TEST(RunDirectory, DivergedRunThrowsAndLeavesValidFiles) {
   std::filesystem::remove_all(dir);
   nlohmann::json effective;
   // A fluid thrown at 1e4 m/s leaves the container (no clamp) far behind within a step.
-  const CaseSettings settings = load_case(
+  const output::RunCase run_case = output::load_run_case(
       validation::case_file_path("dam_break"),
       {"fluid_blocks=[{\"min_m\":[0,0,0],\"max_m\":[0.05715,0.01143,0.1143],\"velocity_m_s\":[10000,0,0]}]",
        "boundary.akinci2012.clamp_to_box=false", "time.mode=fixed"},
       &effective);
-  Simulation simulation(settings);
-  EXPECT_THROW(run_simulation(simulation, effective, {dir, {}, false}), DivergenceError);
+  Simulation simulation(run_case.physics);
+  EXPECT_THROW(run_simulation(simulation, effective, quiet_run(run_case, dir)), DivergenceError);
   const nlohmann::json summary = io::parse_json_file(dir + "/summary.json");
   EXPECT_EQ(summary["status"], "diverged");
   EXPECT_NE(summary["message"].get<std::string>().find("particle"), std::string::npos);
@@ -125,10 +136,10 @@ TEST(RunDirectory, StatsAndSummaryCarryTheErrorsOfTheStateEachStepLeft) {
   const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/after_step";
   std::filesystem::remove_all(dir);
   nlohmann::json effective;
-  const CaseSettings settings = load_case(validation::case_file_path("dam_break"),
+  const output::RunCase run_case = output::load_run_case(validation::case_file_path("dam_break"),
                                           {"time.end_time_s=0.01"}, &effective);
-  Simulation simulation(settings);
-  const RunRecord record = run_simulation(simulation, effective, {dir, {}, false});
+  Simulation simulation(run_case.physics);
+  const RunRecord record = run_simulation(simulation, effective, quiet_run(run_case, dir));
   const std::string stats = read_text(dir + "/stats.csv");
   const std::string header = stats.substr(0, stats.find('\n'));
   for (const char* column : {"density_error_after_step_percent", "max_density_error_after_step_percent",
@@ -149,13 +160,13 @@ TEST(RunDirectory, FixedStepOverTheCflBoundIsFlagged) {
     std::filesystem::remove_all(dir);
     nlohmann::json effective;
     // 2 m/s with dt = 2e-3 s: 1.4 spacings of 2r = 2.86 mm per step, over the bound 0.4.
-    const CaseSettings settings = load_case(
+    const output::RunCase run_case = output::load_run_case(
         validation::case_file_path("dam_break"),
         {"fluid_blocks=[{\"min_m\":[0,0,0],\"max_m\":[0.05715,0.01143,0.1143],\"velocity_m_s\":[2,0,0]}]",
          std::string("time.mode=") + mode, "time.dt_s=2e-3", "time.end_time_s=4e-3"},
         &effective);
-    Simulation simulation(settings);
-    run_simulation(simulation, effective, {dir, {}, false});
+    Simulation simulation(run_case.physics);
+    run_simulation(simulation, effective, quiet_run(run_case, dir));
     const nlohmann::json cfl = io::parse_json_file(dir + "/summary.json")["cfl"];
     EXPECT_EQ(cfl["bound"].get<double>(), 0.4);
     EXPECT_EQ(cfl["flagged"].get<bool>(), std::string(mode) == "fixed") << mode;

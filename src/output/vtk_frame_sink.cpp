@@ -1,13 +1,13 @@
-#include "sim/vtk_frame_sink.h"
+#include "output/vtk_frame_sink.h"
 
 #include <filesystem>
 
-namespace gsph::sim {
+namespace gsph::output {
 
 VtkFrameSink::VtkFrameSink(std::string case_name, double rest_density_kg_m3)
     : case_name_(std::move(case_name)), rest_density_kg_m3_(rest_density_kg_m3) {}
 
-void VtkFrameSink::begin(const RunInfo& info) {
+void VtkFrameSink::begin(const sim::RunInfo& info) {
   dir_ = info.run_dir + "/vtk";
   resume_time_s_ = info.resume_time_s;
   if (resume_time_s_ >= 0) {
@@ -19,7 +19,7 @@ void VtkFrameSink::begin(const RunInfo& info) {
   }
 }
 
-void VtkFrameSink::write_frame(const FrameInfo& frame, const ParticleSet& fluid,
+void VtkFrameSink::write_frame(const sim::FrameInfo& frame, const ParticleSet& fluid,
                                const sph::BoundaryParticles* boundary) {
   fluid_->write_frame(fluid, {frame.time_s, frame.step, case_name_, rest_density_kg_m3_});
   if (boundary != nullptr && !boundary_written_) {
@@ -31,4 +31,4 @@ void VtkFrameSink::write_frame(const FrameInfo& frame, const ParticleSet& fluid,
   }
 }
 
-}  // namespace gsph::sim
+}  // namespace gsph::output

@@ -1,5 +1,5 @@
 // PNG frames and the ffmpeg video of a run (see png_frame_sink.h).
-#include "app/png_frame_sink.h"
+#include "output/png_frame_sink.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +21,7 @@
 
 extern char** environ;
 
-namespace gsph::app {
+namespace gsph::output {
 
 PngFrameSink::PngFrameSink(render::RenderSettings settings, std::string case_directory, std::string ffmpeg)
     : settings_(std::move(settings)), case_directory_(std::move(case_directory)), ffmpeg_(std::move(ffmpeg)) {}
@@ -107,4 +107,4 @@ std::string encode_video(const std::string& ffmpeg, const std::string& frames_di
   return "";
 }
 
-}  // namespace gsph::app
+}  // namespace gsph::output

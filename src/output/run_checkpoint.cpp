@@ -1,20 +1,17 @@
-#include "sim/run_checkpoint.h"
+#include "output/run_checkpoint.h"
 
 #include <cmath>
 
 #include "core/errors.h"
+#include "sim/run_directory.h"
 
-namespace gsph::sim {
+namespace gsph::output {
 
-namespace {
-const std::vector<std::string> kStatsColumns = {
-    "step", "time_s", "dt_s", "divergence_iterations", "divergence_error_percent",
-    "divergence_converged", "density_iterations", "density_error_percent", "density_converged",
-    "max_speed_m_s", "cfl_number", "divergence_initial_error_percent",
-    "density_initial_error_percent", "density_error_after_step_percent",
-    "max_density_error_after_step_percent", "divergence_error_after_step_percent",
-    "stretch_limited_gaussians"};
-}  // namespace
+using sim::ResidualHistory;
+using sim::RunLoopState;
+using sim::Simulation;
+using sim::SimulationState;
+using sim::StepStats;
 
 io::Checkpoint make_checkpoint(const Simulation& simulation, const RunLoopState& loop) {
   const SimulationState state = simulation.save_state();
@@ -49,45 +46,17 @@ RunLoopState restore_checkpoint(Simulation& simulation, const io::Checkpoint& cp
 
 io::Table stats_table(const std::vector<StepStats>& steps) {
   io::Table t;
-  t.columns = kStatsColumns;
+  t.columns = sim::stats_columns();
   t.rows.reserve(steps.size());
-  for (const StepStats& s : steps)
-    t.rows.push_back({static_cast<double>(s.step), s.time_s, s.dt_s,
-                      static_cast<double>(s.divergence.iterations), s.divergence.final_error_percent,
-                      s.divergence.converged ? 1.0 : 0.0, static_cast<double>(s.density.iterations),
-                      s.density.final_error_percent, s.density.converged ? 1.0 : 0.0,
-                      s.max_speed_m_s, s.cfl_number, s.divergence.initial_error_percent,
-                      s.density.initial_error_percent, s.after_step.mean_compression_percent,
-                      s.after_step.max_compression_percent, s.after_step.mean_divergence_percent,
-                      static_cast<double>(s.stretch_limited)});
+  for (const StepStats& s : steps) t.rows.push_back(sim::stats_row(s));
   return t;
 }
 
 std::vector<StepStats> steps_from_table(const io::Table& table, const std::string& file) {
-  if (table.columns != kStatsColumns)
+  if (table.columns != sim::stats_columns())
     throw InputError(file + ": /stats has unexpected columns (an archive of another version?)");
   std::vector<StepStats> steps;
-  for (const auto& r : table.rows) {
-    StepStats s;
-    s.step = std::lround(r[0]);
-    s.time_s = r[1];
-    s.dt_s = r[2];
-    s.divergence.iterations = static_cast<int>(r[3]);
-    s.divergence.final_error_percent = r[4];
-    s.divergence.converged = r[5] != 0;
-    s.density.iterations = static_cast<int>(r[6]);
-    s.density.final_error_percent = r[7];
-    s.density.converged = r[8] != 0;
-    s.max_speed_m_s = r[9];
-    s.cfl_number = r[10];
-    s.divergence.initial_error_percent = r[11];
-    s.density.initial_error_percent = r[12];
-    s.after_step.mean_compression_percent = r[13];
-    s.after_step.max_compression_percent = r[14];
-    s.after_step.mean_divergence_percent = r[15];
-    s.stretch_limited = std::lround(r[16]);
-    steps.push_back(s);
-  }
+  for (const auto& r : table.rows) steps.push_back(sim::step_from_stats_row(r));
   return steps;
 }
 
@@ -113,4 +82,18 @@ ResidualHistory history_from_table(long step, const io::Table& table, const std:
   return h;
 }
 
-}  // namespace gsph::sim
+sim::ResumePoint resume_from_archive(const std::string& run_dir, Simulation& simulation) {
+  const std::string path = run_dir + "/run.h5";
+  sim::ResumePoint point;
+  point.loop = restore_checkpoint(simulation, io::read_checkpoint(path));
+  point.record.steps = steps_from_table(io::read_table(path, "/stats"), path);
+  for (long step : io::read_archive_summary(path).convergence_steps)
+    point.record.histories.push_back(history_from_table(
+        step, io::read_table(path, "/convergence/step_" + std::to_string(step)), path));
+  std::erase_if(point.record.steps, [&](const StepStats& st) { return st.step > simulation.step_count(); });
+  std::erase_if(point.record.histories,
+                [&](const ResidualHistory& h) { return h.step > simulation.step_count(); });
+  return point;
+}
+
+}  // namespace gsph::output

@@ -8,15 +8,15 @@
 #include "io/vtk_series.h"
 #include "sim/frame_sink.h"
 
-namespace gsph::sim {
+namespace gsph::output {
 
-class VtkFrameSink : public FrameSink {
+class VtkFrameSink : public sim::FrameSink {
  public:
   // A resumed run (RunInfo::resume_time_s >= 0) continues the series after the checkpoint.
   VtkFrameSink(std::string case_name, double rest_density_kg_m3);
 
-  void begin(const RunInfo& info) override;
-  void write_frame(const FrameInfo& frame, const ParticleSet& fluid,
+  void begin(const sim::RunInfo& info) override;
+  void write_frame(const sim::FrameInfo& frame, const ParticleSet& fluid,
                    const sph::BoundaryParticles* boundary) override;
 
  private:
@@ -28,4 +28,4 @@ class VtkFrameSink : public FrameSink {
   bool boundary_written_ = false;
 };
 
-}  // namespace gsph::sim
+}  // namespace gsph::output

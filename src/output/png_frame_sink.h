@@ -9,7 +9,7 @@
 #include "render/render_settings.h"
 #include "sim/frame_sink.h"
 
-namespace gsph::app {
+namespace gsph::output {
 
 class PngFrameSink : public sim::FrameSink {
  public:
@@ -46,4 +46,4 @@ class PngFrameSink : public sim::FrameSink {
 std::string encode_video(const std::string& ffmpeg, const std::string& frames_dir, double frames_per_s,
                          const std::string& video_path);
 
-}  // namespace gsph::app
+}  // namespace gsph::output

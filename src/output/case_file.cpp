@@ -1,0 +1,27 @@
+#include "output/case_file.h"
+
+#include "core/errors.h"
+#include "io/case_reader.h"
+
+namespace gsph::output {
+
+RunCase read_run_case(const nlohmann::json& root, const std::string& file) {
+  if (!root.is_object()) throw InputError(file, "", "a JSON object at the top level", root.dump());
+  RunCase c;
+  io::read_settings(root, file, "", c);
+  sim::check_case(c.physics, file);
+  render::require_usable_camera(c.render.camera, file, "render.camera");
+  return c;
+}
+
+RunCase load_run_case(const std::string& path, const std::vector<std::string>& overrides,
+                      nlohmann::json* effective) {
+  nlohmann::json root = io::parse_json_file(path);
+  if (!root.is_object()) throw InputError(path, "", "a JSON object at the top level", root.dump());
+  for (const std::string& assignment : overrides) io::apply_override(root, assignment);
+  RunCase c = read_run_case(root, path);
+  if (effective != nullptr) *effective = io::write_settings(c);
+  return c;
+}
+
+}  // namespace gsph::output
