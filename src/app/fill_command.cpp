@@ -11,6 +11,7 @@
 #include "gaussian/sh_rotation.h"
 #include "io/case_reader.h"
 #include "io/ply_convert.h"
+#include "output/case_file.h"
 #include "sim/case_settings.h"
 #include "sim/scene_fluid.h"
 
@@ -75,7 +76,7 @@ int run_fill(const FillCommandOptions& options) {
   sim::CaseSettings settings;
   std::optional<gaussian::ContainerBox> box;
   if (!options.case_file.empty()) {
-    settings = sim::load_case(options.case_file, options.overrides);
+    settings = output::load_run_case(options.case_file, options.overrides).physics;
     box = sim::container_box(settings.boundary);
   } else if (!options.overrides.empty()) {
     nlohmann::json json = io::write_settings(settings);

@@ -17,6 +17,7 @@
 #include "io/ply_convert.h"
 #include "io/ply_reader.h"
 #include "io/ply_writer.h"
+#include "output/case_file.h"
 #include "sim/case_settings.h"
 #include "sim/scene_fluid.h"
 #include "validation/io/ply_test_cloud.h"
@@ -189,7 +190,7 @@ TEST(FillCommand, FillsAsTheRunDoesFromTheSameCase) {
   // The run's initial fluid from the same case and override (the ply holds float positions).
   sim::SceneReport report;
   const ParticleSet run = sim::scene_fluid(
-      sim::load_case(case_file, {"scene.relaxation.max_steps=3"}), case_file, &report);
+      output::load_run_case(case_file, {"scene.relaxation.max_steps=3"}).physics, case_file, &report);
   EXPECT_EQ(report.relaxed.steps, 3);
   EXPECT_GT(report.relaxed.max_displacement_m, 0);  // the relaxation moved particles
   EXPECT_NE(report.placement_shift_m, Vec3::Zero());
@@ -215,7 +216,7 @@ TEST(FillCommand, SceneOutsideTheCaseBoxIsRefused) {
   EXPECT_NE(error.find("[0, 0, 0] .. [1.2, 1.2, 1] m"), std::string::npos) << error;
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.ply"));
   // The run refuses it the same way.
-  EXPECT_THROW(sim::scene_fluid(sim::load_case(case_file, {}), case_file), InputError);
+  EXPECT_THROW(sim::scene_fluid(output::load_run_case(case_file, {}).physics, case_file), InputError);
 }
 
 TEST(FillCommand, OldKeysAreRefusedWithTheCaseKey) {
