@@ -15,6 +15,7 @@
 #include "gaussian/lattice_fluid.h"
 #include "gaussian/prepare.h"
 #include "gaussian/scene_placement.h"
+#include "sph/boundary.h"
 
 namespace gsph::sim {
 
@@ -48,14 +49,13 @@ struct SceneReport {
 };
 
 struct FluidSettings;
-struct BoundarySettings;
 struct CaseSettings;
 
 // The fluid's lattice notion from the case's "fluid" section.
 gaussian::LatticeFluid lattice_fluid(const FluidSettings& fluid);
 
 // The container box of the case; none with boundary.model "none".
-std::optional<gaussian::ContainerBox> container_box(const BoundarySettings& boundary);
+std::optional<gaussian::ContainerBox> container_box(const sph::BoundarySettings& boundary);
 
 // Stage 1 on Gaussians in memory: prepare and place (InputError naming `scene_name` if the scene
 // does not fit the container).

@@ -19,4 +19,4 @@ set_tests_properties(FullDisk.ClearErrorAndArchiveStaysReadable PROPERTIES LABEL
 gsph_add_test(app_commands_test
   SOURCES command_inputs_test.cpp ${GSPH_SOURCE_DIR}/src/app/render_command.cpp
           ${GSPH_SOURCE_DIR}/src/app/fill_command.cpp
-  LIBS gsph_render gsph_gaussian gsph_io gsph_sim CLI11::CLI11)
+  LIBS gsph_render gsph_gaussian gsph_io gsph_sim gsph_output CLI11::CLI11)
