@@ -6,8 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/deps.sh
-targets=(core_test sph_test gaussian_test filling_test initial_relaxation_test io_test render_test
-         reference_test ply_reader_replay case_file_replay transforms_replay)
+# The unit-test executables marked SANITIZE and the fuzz replays (validation/CMakeLists.txt).
+targets=(sanitize_tests)
 extra=()
 [ "${CI:-}" = "true" ] && extra+=(-DGSPH_WERROR=ON)
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \

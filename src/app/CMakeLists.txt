@@ -8,4 +8,4 @@ add_executable(gsph
   fill_command.cpp
   run_command.cpp
 )
-target_link_libraries(gsph PRIVATE gsph_render gsph_cases gsph_sim gsph_io CLI11::CLI11)
+target_link_libraries(gsph PRIVATE gsph_render gsph_validation gsph_sim gsph_io CLI11::CLI11)

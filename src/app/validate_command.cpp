@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "core/errors.h"
-#include "validation/cases/case_result.h"
+#include "validation/case_result.h"
 
 namespace gsph::app {
 

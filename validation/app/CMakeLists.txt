@@ -1,5 +1,5 @@
-# The app is an executable: its command functions are compiled into the test directly.
-gsph_add_test(app_test
+# The app is an executable: its command functions are compiled into the tests directly.
+gsph_add_test(info_command_test
   SOURCES info_command_test.cpp ${GSPH_SOURCE_DIR}/src/app/info_command.cpp
   LIBS gsph_io)
 
@@ -16,7 +16,7 @@ add_test(NAME FullDisk.ClearErrorAndArchiveStaysReadable
 set_tests_properties(FullDisk.ClearErrorAndArchiveStaysReadable PROPERTIES LABELS unit TIMEOUT 600)
 
 # `gsph render` and `gsph fill` from their command lines: flag ranges, output paths, SH rotation.
-gsph_add_test(app_commands_test
+gsph_add_test(command_inputs_test
   SOURCES command_inputs_test.cpp ${GSPH_SOURCE_DIR}/src/app/render_command.cpp
           ${GSPH_SOURCE_DIR}/src/app/fill_command.cpp
   LIBS gsph_render gsph_gaussian gsph_io CLI11::CLI11)

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "validation/cases/case_result.h"
+#include "validation/case_result.h"
 
 namespace gsph::validation {
 namespace {

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "validation/cases/case_result.h"
+#include "validation/case_result.h"
 
 namespace gsph::validation {
 

@@ -1,3 +1,3 @@
-gsph_add_test(core_test
-  SOURCES particle_set_test.cpp discarding_resize_test.cpp uninitialized_allocator_test.cpp
-  LIBS gsph_core)
+gsph_add_test(particle_set_test LIBS gsph_core SANITIZE)
+gsph_add_test(discarding_resize_test LIBS gsph_core SANITIZE)
+gsph_add_test(uninitialized_allocator_test LIBS gsph_core SANITIZE)

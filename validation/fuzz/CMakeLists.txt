@@ -8,6 +8,7 @@ function(gsph_add_fuzz_replay name)
   target_include_directories(${name}_replay PRIVATE ${GSPH_SOURCE_DIR}/src)
   add_test(NAME FuzzReplay.${name} COMMAND ${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   set_tests_properties(FuzzReplay.${name} PROPERTIES LABELS unit TIMEOUT 300)
+  add_dependencies(sanitize_tests ${name}_replay)
 endfunction()
 
 gsph_add_fuzz_replay(ply_reader LIBS gsph_io)

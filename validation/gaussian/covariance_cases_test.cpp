@@ -3,9 +3,9 @@
 // validation/cases/covariance_*.cpp.
 #include <gtest/gtest.h>
 
-#include "validation/cases/covariance_rotation.h"
-#include "validation/cases/covariance_shear.h"
-#include "validation/cases/covariance_stretch.h"
+#include "validation/covariance_rotation.h"
+#include "validation/covariance_shear.h"
+#include "validation/covariance_stretch.h"
 #include "validation/cases/expect_case.h"
 
 namespace gsph::validation {

@@ -5,7 +5,7 @@
 
 #include "gaussian/covariance_update.h"
 #include "sim/simulation.h"
-#include "validation/cases/covariance_dynamic.h"
+#include "validation/covariance_dynamic.h"
 #include "validation/cases/expect_case.h"
 
 namespace gsph::validation {

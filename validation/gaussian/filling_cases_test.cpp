@@ -1,8 +1,8 @@
 // Runs the internal-filling validation cases (validation/cases/filling_*.cpp) under ctest: every
 // metric within its limit.
 #include "validation/cases/expect_case.h"
-#include "validation/cases/filling_ablation.h"
-#include "validation/cases/filling_solid.h"
+#include "validation/filling_ablation.h"
+#include "validation/filling_solid.h"
 
 namespace gsph::validation {
 namespace {

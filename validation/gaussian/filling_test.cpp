@@ -13,7 +13,7 @@
 #include "gaussian/prepare.h"
 #include "gaussian/smoothed_opacity.h"
 #include "gaussian/surface_subsampling.h"
-#include "validation/cases/filling_shapes.h"
+#include "validation/filling_shapes.h"
 
 namespace gsph::gaussian {
 namespace {

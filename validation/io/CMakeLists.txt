@@ -1,4 +1,8 @@
-gsph_add_test(io_test
-  SOURCES case_reader_test.cpp atomic_file_test.cpp run_archive_test.cpp vtk_series_test.cpp
-    ply_reader_test.cpp ply_malformed_test.cpp ply_convert_test.cpp donut_scene_test.cpp
-  LIBS gsph_io VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+gsph_add_test(case_reader_test LIBS gsph_io SANITIZE)
+gsph_add_test(atomic_file_test LIBS gsph_io SANITIZE)
+gsph_add_test(run_archive_test LIBS gsph_io SANITIZE)
+gsph_add_test(vtk_series_test LIBS gsph_io VTK::CommonCore VTK::CommonDataModel VTK::IOXML SANITIZE)
+gsph_add_test(ply_reader_test LIBS gsph_io SANITIZE)
+gsph_add_test(ply_malformed_test LIBS gsph_io SANITIZE)
+gsph_add_test(ply_convert_test LIBS gsph_io SANITIZE)
+gsph_add_test(donut_scene_test LIBS gsph_io SANITIZE)

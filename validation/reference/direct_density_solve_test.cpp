@@ -9,8 +9,8 @@
 #include "core/errors.h"
 #include "reference/direct_density_solve.h"
 #include "sim/case_settings.h"
-#include "validation/cases/density_solve_capture.h"
-#include "validation/cases/implicit_pressure.h"
+#include "validation/density_solve_capture.h"
+#include "validation/implicit_pressure.h"
 
 namespace gsph::validation {
 namespace {

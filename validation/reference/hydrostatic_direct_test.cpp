@@ -9,9 +9,9 @@
 
 #include <iostream>
 
-#include "validation/cases/case_files.h"
+#include "validation/case_files.h"
 #include "validation/cases/expect_case.h"
-#include "validation/cases/hydrostatic.h"
+#include "validation/hydrostatic.h"
 
 namespace gsph::validation {
 namespace {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "validation/cases/expect_case.h"
-#include "validation/cases/implicit_pressure.h"
+#include "validation/implicit_pressure.h"
 
 namespace gsph::validation {
 namespace {

@@ -11,8 +11,8 @@
 #include <iostream>
 
 #include "sim/simulation.h"
-#include "validation/cases/case_files.h"
-#include "validation/cases/hydrostatic.h"
+#include "validation/case_files.h"
+#include "validation/hydrostatic.h"
 
 namespace gsph::validation {
 namespace {

@@ -1,13 +1,9 @@
-gsph_add_test(sim_test
-  SOURCES restart_test.cpp
-  LIBS gsph_sim)
-gsph_add_test(sim_dfsph_test
-  SOURCES determinism_test.cpp case_settings_test.cpp run_directory_test.cpp
-          divergence_guard_test.cpp
-  LIBS gsph_sim gsph_cases)
-gsph_add_test(sim_validation_test LABEL validation
-  SOURCES fluid_cases_test.cpp resting_column_test.cpp
-  LIBS gsph_sim gsph_cases)
+gsph_add_test(restart_test LIBS gsph_sim)
+gsph_add_test(determinism_test LIBS gsph_sim gsph_validation)
+gsph_add_test(case_settings_test LIBS gsph_sim gsph_validation)
+gsph_add_test(run_directory_test LIBS gsph_sim gsph_validation)
+gsph_add_test(divergence_guard_test LIBS gsph_sim gsph_validation)
+gsph_add_test(fluid_cases_test LABEL validation LIBS gsph_sim gsph_validation)
+gsph_add_test(resting_column_test LABEL validation LIBS gsph_sim gsph_validation)
 gsph_add_test(known_failure_cases_test LABEL known_failure TIMEOUT 1800
-  SOURCES known_failure_cases_test.cpp
-  LIBS gsph_sim gsph_cases)
+  LIBS gsph_sim gsph_validation)

@@ -7,7 +7,7 @@
 #include "core/errors.h"
 #include "io/case_reader.h"
 #include "sim/initial_state.h"
-#include "validation/cases/case_files.h"
+#include "validation/case_files.h"
 
 namespace gsph::sim {
 namespace {

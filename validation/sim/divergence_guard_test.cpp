@@ -11,7 +11,7 @@
 #include "core/errors.h"
 #include "sim/case_settings.h"
 #include "sim/simulation.h"
-#include "validation/cases/case_files.h"
+#include "validation/case_files.h"
 
 namespace gsph::sim {
 namespace {

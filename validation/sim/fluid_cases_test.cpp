@@ -4,13 +4,13 @@
 // where each limit states its source.
 #include <gtest/gtest.h>
 
-#include "validation/cases/convergence.h"
-#include "validation/cases/dam_break.h"
+#include "validation/convergence.h"
+#include "validation/dam_break.h"
 #include "validation/cases/expect_case.h"
-#include "validation/cases/free_fall.h"
-#include "validation/cases/hydrostatic.h"
-#include "validation/cases/momentum.h"
-#include "validation/cases/viscous_shear_wave.h"
+#include "validation/free_fall.h"
+#include "validation/hydrostatic.h"
+#include "validation/momentum.h"
+#include "validation/viscous_shear_wave.h"
 
 namespace gsph::validation {
 namespace {

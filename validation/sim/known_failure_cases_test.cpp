@@ -7,10 +7,10 @@
 // into fluid_cases_test.cpp.
 #include <gtest/gtest.h>
 
-#include "validation/cases/dam_break.h"
+#include "validation/dam_break.h"
 #include "validation/cases/expect_case.h"
-#include "validation/cases/filling_ablation.h"
-#include "validation/cases/hydrostatic.h"
+#include "validation/filling_ablation.h"
+#include "validation/hydrostatic.h"
 
 namespace gsph::validation {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "sim/simulation.h"
-#include "validation/cases/case_files.h"
+#include "validation/case_files.h"
 
 namespace gsph::validation {
 namespace {

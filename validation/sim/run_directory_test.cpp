@@ -16,7 +16,7 @@
 #include "io/case_reader.h"
 #include "sim/run_case.h"
 #include "sph/kernels.h"
-#include "validation/cases/case_files.h"
+#include "validation/case_files.h"
 
 namespace gsph::sim {
 namespace {

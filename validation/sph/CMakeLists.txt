@@ -1,7 +1,10 @@
-gsph_add_test(sph_test
-  SOURCES kernels_test.cpp neighborhood_test.cpp dfsph_test.cpp pair_kernels_test.cpp
-    radius_filter_test.cpp boundary_hydrostatic_test.cpp state_errors_test.cpp
-    shear_mode_lattice_rate_test.cpp
-  LIBS gsph_sph gsph_cases)
+gsph_add_test(kernels_test LIBS gsph_sph gsph_validation SANITIZE)
+gsph_add_test(neighborhood_test LIBS gsph_sph SANITIZE)
+gsph_add_test(pair_kernels_test LIBS gsph_sph SANITIZE)
+gsph_add_test(dfsph_test LIBS gsph_sph SANITIZE)
+gsph_add_test(boundary_hydrostatic_test LIBS gsph_sph SANITIZE)
+gsph_add_test(state_errors_test LIBS gsph_sph SANITIZE)
+gsph_add_test(shear_mode_lattice_rate_test LIBS gsph_validation SANITIZE)
+gsph_add_test(radius_filter_test LIBS gsph_sph SANITIZE)
 # The brute-force squared distances of radius_filter_test round every operation, as the filter does.
 set_source_files_properties(radius_filter_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "validation/cases/expect_case.h"
-#include "validation/cases/kernel_moments.h"
+#include "validation/kernel_moments.h"
 
 namespace gsph::sph {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "validation/cases/shear_mode_lattice_rate.h"
+#include "validation/shear_mode_lattice_rate.h"
 
 namespace gsph::validation {
 namespace {
