@@ -1,92 +1,68 @@
 #include "core/particle_set.h"
 
+#include <algorithm>
 #include <numeric>
+#include <type_traits>
 
 #include "core/errors.h"
+#include "core/particle_set_fields.h"
 
 namespace gsph {
 
 namespace {
 
+// new block i = old block order[i], blocks of `block` values (one per particle).
 template <class T>
-void permute_field(std::vector<T>& field, std::span<const Index> order, std::vector<T>& scratch) {
-  if (field.empty()) return;  // optional fields may be absent
-  scratch.resize(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = field[order[i]];
-  field.swap(scratch);
-}
-
-void permute_blocks(std::vector<float>& field, std::size_t block, std::span<const Index> order) {
-  if (field.empty() || block == 0) return;
-  std::vector<float> out(field.size());
+void permute_blocks(std::vector<T>& values, std::size_t block, std::span<const Index> order) {
+  std::vector<T> out(values.size());
   for (std::size_t i = 0; i < order.size(); ++i)
-    std::copy_n(field.begin() + order[i] * block, block, out.begin() + i * block);
-  field.swap(out);
+    std::copy_n(values.begin() + order[i] * block, block, out.begin() + i * block);
+  values.swap(out);
 }
 
 }  // namespace
 
 void ParticleSet::resize(std::size_t n) {
   const std::size_t old = size();
-  position_m.resize(n, Vec3::Zero());
-  velocity_m_s.resize(n, Vec3::Zero());
-  mass_kg.resize(n, 0.0);
-  density_kg_m3.resize(n, 0.0);
-  pressure_pa.resize(n, 0.0);
-  kappa_density.resize(n, 0.0);
-  kappa_divergence.resize(n, 0.0);
-  covariance_m2.resize(n, Mat3::Identity());
-  opacity.resize(n, 1.0);
-  sh_coefficients.resize(n * 3 * sh_coefficients_per_channel(), 0.0f);
-  if (!deformation.empty()) deformation.resize(n, Mat3::Identity());
-  id.resize(n);
-  for (std::size_t i = old; i < n; ++i) id[i] = static_cast<Index>(i);
-  seeded.resize(n, 0);
+  visit_particle_fields(*this, [&](const ParticleField& field, auto member, const auto& fill) {
+    auto& values = this->*member;
+    if (field.optional && values.empty()) return;
+    values.resize(n * field.per_particle, fill);
+    using T = std::remove_cvref_t<decltype(fill)>;
+    if constexpr (std::is_integral_v<T>) {
+      if (field.fill_with_index)
+        for (std::size_t i = old; i < n; ++i) values[i] = static_cast<T>(i);
+    }
+  });
 }
 
 void ParticleSet::permute(std::span<const Index> order) {
   GSPH_CHECK(order.size() == size(), "permutation length must equal the particle count");
-  std::vector<Vec3> v3;
-  permute_field(position_m, order, v3);
-  permute_field(velocity_m_s, order, v3);
-  std::vector<double> d;
-  permute_field(mass_kg, order, d);
-  permute_field(density_kg_m3, order, d);
-  permute_field(pressure_pa, order, d);
-  permute_field(kappa_density, order, d);
-  permute_field(kappa_divergence, order, d);
-  permute_field(opacity, order, d);
-  std::vector<Mat3> m3;
-  permute_field(covariance_m2, order, m3);
-  permute_field(deformation, order, m3);
-  std::vector<Index> ids;
-  permute_field(id, order, ids);
-  std::vector<std::uint8_t> flags;
-  permute_field(seeded, order, flags);
-  permute_blocks(sh_coefficients, 3 * static_cast<std::size_t>(sh_coefficients_per_channel()),
-                 order);
+  visit_particle_fields(*this, [&](const ParticleField& field, auto member, const auto&) {
+    auto& values = this->*member;
+    if (values.empty() || field.per_particle == 0) return;  // an optional field may be absent
+    permute_blocks(values, field.per_particle, order);
+  });
 }
 
 void ParticleSet::append_from(const ParticleSet& other, std::size_t i) {
   GSPH_CHECK(other.sh_degree == sh_degree, "append_from needs equal SH degrees");
-  position_m.push_back(other.position_m[i]);
-  velocity_m_s.push_back(other.velocity_m_s[i]);
-  mass_kg.push_back(other.mass_kg[i]);
-  density_kg_m3.push_back(other.density_kg_m3[i]);
-  pressure_pa.push_back(other.pressure_pa[i]);
-  kappa_density.push_back(other.kappa_density[i]);
-  kappa_divergence.push_back(other.kappa_divergence[i]);
-  covariance_m2.push_back(other.covariance_m2[i]);
-  opacity.push_back(other.opacity[i]);
-  const std::size_t block = 3 * static_cast<std::size_t>(sh_coefficients_per_channel());
-  sh_coefficients.insert(sh_coefficients.end(), other.sh_coefficients.begin() + i * block,
-                         other.sh_coefficients.begin() + (i + 1) * block);
-  if (!deformation.empty() || !other.deformation.empty()) {
-    deformation.resize(size() - 1, Mat3::Identity());
-    deformation.push_back(other.deformation.empty() ? Mat3::Identity() : other.deformation[i]);
-  }
-  id.push_back(other.id[i]);
-  seeded.push_back(other.seeded[i]);
+  const std::size_t old = size();
+  visit_particle_fields(*this, [&](const ParticleField& field, auto member, const auto& fill) {
+    auto& to = this->*member;
+    const auto& from = other.*member;
+    const std::size_t block = field.per_particle;
+    if (field.optional) {
+      if (to.empty() && from.empty()) return;
+      to.resize(old * block, fill);  // present in one set only: the other's particles get the fill
+      if (from.empty()) {
+        to.resize((old + 1) * block, fill);
+        return;
+      }
+    }
+    // push_back, not a range insert: `other` may be this set.
+    for (std::size_t k = 0; k < block; ++k) to.push_back(from[i * block + k]);
+  });
 }
 
 double total_mass_kg(const ParticleSet& particles) {

@@ -40,7 +40,7 @@ struct ParticleSet {
   void resize(std::size_t n);
 
   // new[i] = old[order[i]] for every field; order must be a permutation of 0..size()-1.
-  // The one place that knows all fields: add a field here when adding it above.
+  // A new field is one line in visit_particle_fields (core/particle_set_fields.h), not here.
   void permute(std::span<const Index> order);
 
   // Appends particle `i` of `other` (same sh_degree) to this set.

@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
+#include <type_traits>
 
 #include "core/errors.h"
+#include "core/particle_set_fields.h"
 #include "io/atomic_file.h"
 #include "io/hdf5_file.h"
 
@@ -64,19 +66,111 @@ std::vector<Mat3> read_mat3s(hid_t g, const std::string& stem, const std::string
   return m;
 }
 
-// The H5Part frame layout (docs/design.md#h5part): positions as x y z; the 9 covariance entries as
-// covariance_0..8.
+// One field as HDF5 datasets, by element type: a Vec3 / Mat3 field as name_0..2 / name_0..8.
+void write_field(hid_t g, const std::string& name, const std::vector<double>& v) {
+  h5::write_doubles(g, name, v);
+}
+void write_field(hid_t g, const std::string& name, const std::vector<float>& v) {
+  h5::write_floats(g, name, v);
+}
+void write_field(hid_t g, const std::string& name, const std::vector<Index>& v) {
+  h5::write_uint32(g, name, v);
+}
+void write_field(hid_t g, const std::string& name, const std::vector<std::uint8_t>& v) {
+  h5::write_uint8(g, name, v);
+}
+void write_field(hid_t g, const std::string& name, const std::vector<Vec3>& v) {
+  write_vec3s(g, name + "_", v);
+}
+void write_field(hid_t g, const std::string& name, const std::vector<Mat3>& v) {
+  write_mat3s(g, name + "_", v);
+}
+
+// Reads a field written by write_field; a Mat3 field reads values.size() entries.
+void read_field(hid_t g, const std::string& name, const std::string& file,
+                std::vector<double>& values) {
+  values = h5::read_doubles(g, name, file);
+}
+void read_field(hid_t g, const std::string& name, const std::string& file,
+                std::vector<float>& values) {
+  values = h5::read_floats(g, name, file);
+}
+void read_field(hid_t g, const std::string& name, const std::string& file,
+                std::vector<Index>& values) {
+  values = h5::read_uint32(g, name, file);
+}
+void read_field(hid_t g, const std::string& name, const std::string& file,
+                std::vector<std::uint8_t>& values) {
+  values = h5::read_uint8(g, name, file);
+}
+void read_field(hid_t g, const std::string& name, const std::string& file,
+                std::vector<Vec3>& values) {
+  values = read_vec3s(g, name + "_", file);
+}
+void read_field(hid_t g, const std::string& name, const std::string& file,
+                std::vector<Mat3>& values) {
+  values = read_mat3s(g, name + "_", file, values.size());
+}
+
+// The first dataset of a field (whether it is in the file).
+template <class T>
+std::string first_dataset(const std::string& name) {
+  return std::is_same_v<T, Vec3> || std::is_same_v<T, Mat3> ? name + "_0" : name;
+}
+
+// The H5Part frame layout (docs/design.md#h5part): the fields marked in_frames, positions as x y z.
 void write_frame_datasets(hid_t g, const ParticleSet& p) {
   const std::size_t n = p.size();
+  visit_particle_fields(p, [&](const ParticleField& field, auto member, const auto&) {
+    if (!field.in_frames) return;
+    if (field.coordinates) {
+      const char* axis[3] = {"x", "y", "z"};
+      for (int d = 0; d < 3; ++d)
+        h5::write_doubles(g, axis[d], column(n, [&](std::size_t i) { return p.position_m[i][d]; }));
+      return;
+    }
+    write_field(g, field.name, p.*member);
+  });
+}
+
+std::vector<Vec3> read_xyz(hid_t g, const std::string& file) {
   const char* axis[3] = {"x", "y", "z"};
-  for (int d = 0; d < 3; ++d)
-    h5::write_doubles(g, axis[d], column(n, [&](std::size_t i) { return p.position_m[i][d]; }));
-  write_vec3s(g, "velocity_", p.velocity_m_s);
-  h5::write_doubles(g, "density", p.density_kg_m3);
-  h5::write_doubles(g, "pressure", p.pressure_pa);
-  h5::write_doubles(g, "opacity", p.opacity);
-  write_mat3s(g, "covariance_", p.covariance_m2);
-  h5::write_uint32(g, "id", p.id);
+  std::vector<double> c[3];
+  for (int d = 0; d < 3; ++d) c[d] = h5::read_doubles(g, axis[d], file);
+  if (c[1].size() != c[0].size() || c[2].size() != c[0].size())
+    throw InputError(file + ": datasets x y z differ in length");
+  std::vector<Vec3> v(c[0].size());
+  for (std::size_t i = 0; i < v.size(); ++i) v[i] = Vec3(c[0][i], c[1][i], c[2][i]);
+  return v;
+}
+
+enum class Group { checkpoint, frame };
+
+// Reads the fields of a checkpoint (all) or of a frame (those in_frames) into p: first the
+// coordinates, which give the particle count, then the others, each checked against it.
+void read_fields(hid_t g, const std::string& file, Group group, ParticleSet& p) {
+  const bool frame = group == Group::frame;
+  const char* what = frame ? "frame" : "checkpoint";
+  visit_particle_fields(p, [&](const ParticleField& field, auto, const auto&) {
+    if (!field.coordinates) return;
+    if (frame) p.position_m = read_xyz(g, file);
+    else read_field(g, field.name, file, p.position_m);
+  });
+  const std::size_t n = p.size();
+  p.resize(n);
+  visit_particle_fields(p, [&](const ParticleField& field, auto member, const auto&) {
+    if (field.coordinates || (frame && !field.in_frames)) return;
+    auto& values = p.*member;
+    using T = typename std::remove_reference_t<decltype(values)>::value_type;
+    if (field.optional && !h5::exists(g, first_dataset<T>(field.name))) {
+      values.clear();
+      return;
+    }
+    values.resize(n * field.per_particle);
+    read_field(g, field.name, file, values);
+    if (values.size() != n * field.per_particle)
+      throw InputError(file + ": " + what + " dataset " + field.name + " has the wrong length");
+  });
 }
 
 void write_table(hid_t parent, const std::string& name, const Table& table) {
@@ -108,19 +202,11 @@ Table read_table_group(hid_t g, const std::string& file) {
 void write_checkpoint_group(hid_t parent, const Checkpoint& cp) {
   h5::Handle g = h5::create_group(parent, "checkpoint");
   const ParticleSet& p = cp.fluid;
-  write_vec3s(g.id(), "position_", p.position_m);
-  write_vec3s(g.id(), "velocity_", p.velocity_m_s);
-  h5::write_doubles(g.id(), "mass", p.mass_kg);
-  h5::write_doubles(g.id(), "density", p.density_kg_m3);
-  h5::write_doubles(g.id(), "pressure", p.pressure_pa);
-  h5::write_doubles(g.id(), "kappa_density", p.kappa_density);
-  h5::write_doubles(g.id(), "kappa_divergence", p.kappa_divergence);
-  write_mat3s(g.id(), "covariance_", p.covariance_m2);
-  h5::write_doubles(g.id(), "opacity", p.opacity);
-  h5::write_floats(g.id(), "sh_coefficients", p.sh_coefficients);
-  if (!p.deformation.empty()) write_mat3s(g.id(), "deformation_", p.deformation);
-  h5::write_uint32(g.id(), "id", p.id);
-  h5::write_uint8(g.id(), "seeded", p.seeded);
+  visit_particle_fields(p, [&](const ParticleField& field, auto member, const auto&) {
+    const auto& values = p.*member;
+    if (field.optional && values.empty()) return;
+    write_field(g.id(), field.name, values);
+  });
   h5::write_double_attribute(g.id(), "sh_degree", p.sh_degree);
   h5::write_double_attribute(g.id(), "time_s", cp.time_s);
   h5::write_double_attribute(g.id(), "step", static_cast<double>(cp.step));
@@ -247,28 +333,7 @@ Checkpoint read_checkpoint(const std::string& path) {
   ParticleSet& p = cp.fluid;
   p.sh_degree = static_cast<int>(h5::read_double_attribute(g.id(), "sh_degree", path));
   if (p.sh_degree < 0 || p.sh_degree > 3) throw InputError(path + ": checkpoint sh_degree out of range");
-  p.position_m = read_vec3s(g.id(), "position_", path);
-  const std::size_t n = p.position_m.size();
-  auto sized = [&](std::vector<double> v, const char* name) {
-    if (v.size() != n) throw InputError(path + ": checkpoint dataset " + std::string(name) + " has the wrong length");
-    return v;
-  };
-  p.velocity_m_s = read_vec3s(g.id(), "velocity_", path);
-  if (p.velocity_m_s.size() != n) throw InputError(path + ": checkpoint velocity has the wrong length");
-  p.mass_kg = sized(h5::read_doubles(g.id(), "mass", path), "mass");
-  p.density_kg_m3 = sized(h5::read_doubles(g.id(), "density", path), "density");
-  p.pressure_pa = sized(h5::read_doubles(g.id(), "pressure", path), "pressure");
-  p.kappa_density = sized(h5::read_doubles(g.id(), "kappa_density", path), "kappa_density");
-  p.kappa_divergence = sized(h5::read_doubles(g.id(), "kappa_divergence", path), "kappa_divergence");
-  p.covariance_m2 = read_mat3s(g.id(), "covariance_", path, n);
-  p.opacity = sized(h5::read_doubles(g.id(), "opacity", path), "opacity");
-  p.sh_coefficients = h5::read_floats(g.id(), "sh_coefficients", path);
-  if (p.sh_coefficients.size() != n * 3 * p.sh_coefficients_per_channel())
-    throw InputError(path + ": checkpoint sh_coefficients has the wrong length");
-  if (h5::exists(g.id(), "deformation_0")) p.deformation = read_mat3s(g.id(), "deformation_", path, n);
-  p.id = h5::read_uint32(g.id(), "id", path);
-  p.seeded = h5::read_uint8(g.id(), "seeded", path);
-  if (p.id.size() != n || p.seeded.size() != n) throw InputError(path + ": checkpoint id/seeded length");
+  read_fields(g.id(), path, Group::checkpoint, p);
   cp.time_s = h5::read_double_attribute(g.id(), "time_s", path);
   cp.step = static_cast<long>(h5::read_double_attribute(g.id(), "step", path));
   cp.frames_written = static_cast<int>(h5::read_double_attribute(g.id(), "frames_written", path));
@@ -287,17 +352,7 @@ ParticleSet read_frame(const std::string& path, int frame) {
   h5::Handle f = h5::open_file_read(path);
   h5::Handle g = h5::open_group(f.id(), step_group(frame), path);
   ParticleSet p;
-  const std::vector<double> x = h5::read_doubles(g.id(), "x", path);
-  const std::vector<double> y = h5::read_doubles(g.id(), "y", path);
-  const std::vector<double> z = h5::read_doubles(g.id(), "z", path);
-  p.resize(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) p.position_m[i] = Vec3(x[i], y[i], z[i]);
-  p.velocity_m_s = read_vec3s(g.id(), "velocity_", path);
-  p.density_kg_m3 = h5::read_doubles(g.id(), "density", path);
-  p.pressure_pa = h5::read_doubles(g.id(), "pressure", path);
-  p.opacity = h5::read_doubles(g.id(), "opacity", path);
-  p.covariance_m2 = read_mat3s(g.id(), "covariance_", path, x.size());
-  p.id = h5::read_uint32(g.id(), "id", path);
+  read_fields(g.id(), path, Group::frame, p);
   return p;
 }
 

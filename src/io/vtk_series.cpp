@@ -21,6 +21,7 @@
 #include <sstream>
 
 #include "core/errors.h"
+#include "core/particle_set_fields.h"
 #include "io/atomic_file.h"
 #include "io/particle_fields.h"
 
@@ -75,58 +76,85 @@ void write_poly_data(const std::string& path, vtkPolyData* poly) {
   commit_temporary(temporary, path);
 }
 
+// One field as a point array, by element type: Vec3 as 3 components, Mat3 as 9 (row-major).
+vtkSmartPointer<vtkDataArray> field_array(const char* name, const std::vector<double>& v) {
+  auto a = make_array(name, 1, v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) a->SetValue(static_cast<vtkIdType>(i), v[i]);
+  return a.Get();
+}
+vtkSmartPointer<vtkDataArray> field_array(const char* name, const std::vector<Vec3>& v) {
+  auto a = make_array(name, 3, v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) a->SetTypedTuple(static_cast<vtkIdType>(i), v[i].data());
+  return a.Get();
+}
+vtkSmartPointer<vtkDataArray> field_array(const char* name, const std::vector<Mat3>& v) {
+  auto a = make_array(name, 9, v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) set_matrix(a, i, v[i]);
+  return a.Get();
+}
+template <class VtkArray, class T>
+vtkSmartPointer<vtkDataArray> integer_array(const char* name, const std::vector<T>& v) {
+  vtkNew<VtkArray> a;
+  a->SetName(name);
+  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
+  for (std::size_t i = 0; i < v.size(); ++i) a->SetValue(static_cast<vtkIdType>(i), v[i]);
+  return a.Get();
+}
+vtkSmartPointer<vtkDataArray> field_array(const char* name, const std::vector<Index>& v) {
+  return integer_array<vtkUnsignedIntArray>(name, v);
+}
+vtkSmartPointer<vtkDataArray> field_array(const char* name, const std::vector<std::uint8_t>& v) {
+  return integer_array<vtkUnsignedCharArray>(name, v);
+}
+
+// The derived arrays (io/particle_fields.h), each after the stored field that precedes it in the
+// file: density_error after pressure, colour after opacity, covariance_sqrt and the principal
+// axes scale_axis_0..2 after covariance.
+void add_derived_arrays_after(const std::string& field, vtkPointData* pd,
+                              const ParticleSet& particles, const VtkFrameMeta& meta) {
+  const std::size_t n = particles.size();
+  if (field == "pressure") {
+    auto error = make_array("density_error", 1, n);
+    for (std::size_t i = 0; i < n; ++i)
+      error->SetValue(static_cast<vtkIdType>(i),
+                      density_error(particles.density_kg_m3[i], meta.rest_density_kg_m3));
+    pd->AddArray(error);
+  } else if (field == "opacity") {
+    auto colour = make_array("colour", 3, n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 c = base_colour(particles, i);
+      colour->SetTypedTuple(static_cast<vtkIdType>(i), c.data());
+    }
+    pd->AddArray(colour);
+  } else if (field == "covariance") {
+    auto covariance_sqrt = make_array("covariance_sqrt", 9, n);
+    vtkSmartPointer<vtkDoubleArray> axes[3];
+    for (int k = 0; k < 3; ++k) axes[k] = make_array(("scale_axis_" + std::to_string(k)).c_str(), 3, n).Get();
+    for (std::size_t i = 0; i < n; ++i) {
+      const PrincipalAxes p = principal_axes(particles.covariance_m2[i]);
+      set_matrix(covariance_sqrt, i, p.sqrt_covariance);
+      for (int k = 0; k < 3; ++k) axes[k]->SetTypedTuple(static_cast<vtkIdType>(i), p.axes[k].data());
+    }
+    pd->AddArray(covariance_sqrt);
+    for (int k = 0; k < 3; ++k) pd->AddArray(axes[k]);
+  }
+}
+
 }  // namespace
 
+// The point arrays: the fields marked in_vtk (visit_particle_fields, positions as the points) and
+// the derived arrays among them.
 void write_vtp(const std::string& path, const ParticleSet& particles, const VtkFrameMeta& meta) {
-  const std::size_t n = particles.size();
   vtkSmartPointer<vtkPolyData> poly = vertex_cloud(particles.position_m);
-
-  auto velocity = make_array("velocity", 3, n);
-  auto density = make_array("density", 1, n);
-  auto pressure = make_array("pressure", 1, n);
-  auto error = make_array("density_error", 1, n);
-  auto opacity = make_array("opacity", 1, n);
-  auto colour = make_array("colour", 3, n);
-  auto covariance = make_array("covariance", 9, n);
-  auto covariance_sqrt = make_array("covariance_sqrt", 9, n);
-  vtkNew<vtkDoubleArray> axes[3];
-  for (int k = 0; k < 3; ++k) {
-    const std::string name = "scale_axis_" + std::to_string(k);
-    axes[k]->SetName(name.c_str());
-    axes[k]->SetNumberOfComponents(3);
-    axes[k]->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  }
-  vtkNew<vtkUnsignedIntArray> ids;
-  ids->SetName("id");
-  ids->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  vtkNew<vtkUnsignedCharArray> seeded;
-  seeded->SetName("seeded");
-  seeded->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  for (std::size_t i = 0; i < n; ++i) {
-    const vtkIdType t = static_cast<vtkIdType>(i);
-    velocity->SetTypedTuple(t, particles.velocity_m_s[i].data());
-    density->SetValue(t, particles.density_kg_m3[i]);
-    pressure->SetValue(t, particles.pressure_pa[i]);
-    error->SetValue(t, density_error(particles.density_kg_m3[i], meta.rest_density_kg_m3));
-    opacity->SetValue(t, particles.opacity[i]);
-    const Vec3 c = base_colour(particles, i);
-    colour->SetTypedTuple(t, c.data());
-    set_matrix(covariance, i, particles.covariance_m2[i]);
-    const PrincipalAxes p = principal_axes(particles.covariance_m2[i]);
-    set_matrix(covariance_sqrt, i, p.sqrt_covariance);
-    for (int k = 0; k < 3; ++k) axes[k]->SetTypedTuple(t, p.axes[k].data());
-    ids->SetValue(t, particles.id[i]);
-    seeded->SetValue(t, particles.seeded[i]);
-  }
   vtkPointData* pd = poly->GetPointData();
-  for (vtkDataArray* a : {static_cast<vtkDataArray*>(velocity), static_cast<vtkDataArray*>(density),
-                          static_cast<vtkDataArray*>(pressure), static_cast<vtkDataArray*>(error),
-                          static_cast<vtkDataArray*>(ids), static_cast<vtkDataArray*>(opacity),
-                          static_cast<vtkDataArray*>(colour), static_cast<vtkDataArray*>(covariance),
-                          static_cast<vtkDataArray*>(covariance_sqrt),
-                          static_cast<vtkDataArray*>(axes[0]), static_cast<vtkDataArray*>(axes[1]),
-                          static_cast<vtkDataArray*>(axes[2]), static_cast<vtkDataArray*>(seeded)})
-    pd->AddArray(a);
+  visit_particle_fields(particles, [&](const ParticleField& field, auto member, const auto&) {
+    if (!field.in_vtk || field.coordinates) return;
+    if constexpr (requires { field_array(field.name, particles.*member); })
+      pd->AddArray(field_array(field.name, particles.*member));
+    else
+      GSPH_CHECK(false, std::string(field.name) + ": no VTK array for this element type");
+    add_derived_arrays_after(field.name, pd, particles, meta);
+  });
   pd->SetActiveVectors("velocity");
   pd->SetActiveScalars("density");
   pd->SetActiveTensors("covariance");

@@ -1,7 +1,12 @@
-// Pins ParticleSet::permute: every field, including the Gaussian ones, moves with its particle.
+// Pins ParticleSet: permute, resize and append_from handle every field, including the Gaussian
+// ones, and visit_particle_fields lists every field.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 #include "core/particle_set.h"
+#include "core/particle_set_fields.h"
 
 namespace gsph {
 namespace {
@@ -76,6 +81,66 @@ TEST(ParticleSet, CentreOfMassIsMassWeighted) {
   p.mass_kg = {1.0, 2.0};
   EXPECT_DOUBLE_EQ(total_mass_kg(p), 3.0);
   EXPECT_DOUBLE_EQ(centre_of_mass_m(p).x(), 2.0);  // (0*1 + 3*2) / 3
+}
+
+TEST(ParticleSet, ResizeGivesNewEntriesTheirFillValues) {
+  ParticleSet p = make_numbered_set(2, 1);
+  p.resize(4);
+  EXPECT_EQ(p.position_m[3], Vec3::Zero());
+  EXPECT_EQ(p.mass_kg[3], 0.0);
+  EXPECT_EQ(p.opacity[3], 1.0);
+  EXPECT_EQ(p.covariance_m2[3], Mat3::Identity());
+  EXPECT_EQ(p.deformation.size(), 4u);
+  EXPECT_EQ(p.deformation[3], Mat3::Identity());
+  EXPECT_EQ(p.id, (std::vector<Index>{0, 1, 2, 3}));
+  EXPECT_EQ(p.seeded[3], 0);
+  EXPECT_EQ(p.sh_coefficients.size(), 4u * 3 * 4);
+  EXPECT_EQ(p.pressure_pa[1], 5.0);  // existing entries stay
+  ParticleSet without_deformation;
+  without_deformation.resize(3);
+  EXPECT_TRUE(without_deformation.deformation.empty());  // an absent optional field stays absent
+}
+
+TEST(ParticleSet, AppendFromCopiesEveryField) {
+  const ParticleSet source = make_numbered_set(4, 1);
+  ParticleSet p;
+  p.sh_degree = 1;
+  p.resize(1);  // no deformation here: the first particle gets the identity when it arrives
+  p.append_from(source, 2);
+  p.append_from(p, 1);  // from itself
+  ASSERT_EQ(p.size(), 3u);
+  const int block = 3 * p.sh_coefficients_per_channel();
+  for (std::size_t i : {1u, 2u}) {
+    EXPECT_EQ(p.position_m[i], source.position_m[2]);
+    EXPECT_EQ(p.velocity_m_s[i], source.velocity_m_s[2]);
+    EXPECT_EQ(p.mass_kg[i], source.mass_kg[2]);
+    EXPECT_EQ(p.density_kg_m3[i], source.density_kg_m3[2]);
+    EXPECT_EQ(p.pressure_pa[i], source.pressure_pa[2]);
+    EXPECT_EQ(p.kappa_density[i], source.kappa_density[2]);
+    EXPECT_EQ(p.kappa_divergence[i], source.kappa_divergence[2]);
+    EXPECT_EQ(p.covariance_m2[i], source.covariance_m2[2]);
+    EXPECT_EQ(p.deformation[i], source.deformation[2]);
+    EXPECT_EQ(p.opacity[i], source.opacity[2]);
+    EXPECT_EQ(p.id[i], source.id[2]);
+    EXPECT_EQ(p.seeded[i], source.seeded[2]);
+    for (int k = 0; k < block; ++k)
+      EXPECT_EQ(p.sh_coefficients[i * block + k], source.sh_coefficients[2 * block + k]);
+  }
+  EXPECT_EQ(p.deformation[0], Mat3::Identity());
+}
+
+// Every data member but sh_degree is a per-particle vector, and each must be in
+// visit_particle_fields: a vector added to ParticleSet without its line there makes the set larger
+// than the visited fields (x86-64 layout: sh_degree is padded to a vector's alignment).
+TEST(ParticleSet, VisitListsEveryFieldOnce) {
+  std::size_t visited = 0;
+  std::set<std::string> names;
+  visit_particle_fields(ParticleSet{}, [&](const ParticleField& field, auto, const auto&) {
+    ++visited;
+    names.insert(field.name);
+  });
+  EXPECT_EQ(names.size(), visited);
+  EXPECT_EQ(sizeof(ParticleSet), visited * sizeof(std::vector<double>) + alignof(std::vector<double>));
 }
 
 }  // namespace

@@ -116,5 +116,29 @@ TEST(RunArchive, MissingFrameFileIsAClearError) {
   }
 }
 
+TEST(RunArchive, FrameDatasetOfWrongLengthIsAClearError) {
+  const std::string dir = fresh_dir("short_frame");
+  const ParticleSet p = testing_support::sample_particles(20, 0, 4);
+  RunArchive archive(dir, {"{}", "v", "l"});
+  archive.add_frame(0.0, 0, p, stats_with_rows(1), {}, Checkpoint{p, 0.0, 0, 1, {}});
+  // The frame rewritten with a density of 3 values for 20 particles.
+  h5::write_file_atomically(dir + "/run_frames/frame_000000.h5", [&](hid_t f) {
+    h5::Handle g = h5::create_group(f, "Step#0");
+    h5::write_double_attribute(g.id(), "TimeValue", 0.0);
+    h5::write_double_attribute(g.id(), "step", 0.0);
+    const std::vector<double> zeros(p.size(), 0.0);
+    for (const char* name : {"x", "y", "z", "velocity_0", "velocity_1", "velocity_2"})
+      h5::write_doubles(g.id(), name, zeros);
+    h5::write_doubles(g.id(), "density", std::vector<double>(3, 1000.0));
+  });
+  try {
+    read_frame(archive.path(), 0);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frame dataset density has the wrong length"),
+              std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace gsph::io
