@@ -1,6 +1,6 @@
 // Runs the kinematic covariance validation cases (shear, rotation, stretch; docs/validation.md) and
 // fails for every metric over its limit; the limits and their sources are in
-// validation/cases/covariance_*.cpp.
+// src/validation/covariance_*.cpp.
 #include <gtest/gtest.h>
 
 #include "validation/covariance_rotation.h"

@@ -1,4 +1,4 @@
-// Runs the internal-filling validation cases (validation/cases/filling_*.cpp) under ctest: every
+// Runs the internal-filling validation cases (src/validation/filling_*.cpp) under ctest: every
 // metric within its limit.
 #include "validation/cases/expect_case.h"
 #include "validation/filling_ablation.h"

@@ -1,6 +1,6 @@
 // docs/validation.md#hydrostatic_direct_test: the hydrostatic case (cases/hydrostatic.json) passes
 // with solver.pressure = "direct", the DFSPH density solve replaced by the SuiteSparse solve with
-// an active-set loop. Limits are those of run_hydrostatic (validation/cases/hydrostatic.cpp), with
+// an active-set loop. Limits are those of run_hydrostatic (src/validation/hydrostatic.cpp), with
 // their sources. Label long (not in scripts/test.sh): 39 min on one thread with OpenBLAS. The end
 // speed samples the creep of whichever packing the chaotic rearrangement ends in: 7.7e-4 m/s with
 // OpenBLAS, 2.8e-3 m/s (over the limit) with the reference BLAS (README "Status");

@@ -1,6 +1,6 @@
 // The fluid validation cases of docs/validation.md (free fall, momentum, solver convergence at
 // step 120, the Martin & Moyce dam break, the hydrostatic column) and the viscous shear wave: each
-// runs its case and judges every check against the limit table in validation/cases/<case>.cpp,
+// runs its case and judges every check against the limit table in src/validation/<case>.cpp,
 // where each limit states its source.
 #include <gtest/gtest.h>
 

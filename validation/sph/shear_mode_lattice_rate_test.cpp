@@ -1,5 +1,5 @@
 // The independent lattice sum of the viscous shear-mode rate
-// (validation/cases/shear_mode_lattice_rate.h) against its closed-form continuum limit nu k^2 and a
+// (src/validation/shear_mode_lattice_rate.h) against its closed-form continuum limit nu k^2 and a
 // sum by hand, and the explicit Euler rate.
 #include <gtest/gtest.h>
 
