@@ -1,11 +1,11 @@
 // Runs the kinematic covariance validation cases (shear, rotation, stretch; docs/validation.md) and
 // fails for every metric over its limit; the limits and their sources are in
-// validation/cases/covariance_*.cpp.
+// src/validation/covariance_*.cpp.
 #include <gtest/gtest.h>
 
-#include "validation/cases/covariance_rotation.h"
-#include "validation/cases/covariance_shear.h"
-#include "validation/cases/covariance_stretch.h"
+#include "validation/covariance_rotation.h"
+#include "validation/covariance_shear.h"
+#include "validation/covariance_stretch.h"
 #include "validation/cases/expect_case.h"
 
 namespace gsph::validation {

@@ -1,3 +1,1 @@
-gsph_add_test(output_test
-  SOURCES case_file_test.cpp
-  LIBS gsph_output gsph_cases)
+gsph_add_test(case_file_test LIBS gsph_output gsph_validation SANITIZE)

@@ -8,7 +8,7 @@
 
 #include "core/errors.h"
 #include "io/case_reader.h"
-#include "validation/cases/case_files.h"
+#include "validation/case_files.h"
 
 namespace gsph::output {
 namespace {

@@ -1,16 +1,16 @@
 // The fluid validation cases of docs/validation.md (free fall, momentum, solver convergence at
 // step 120, the Martin & Moyce dam break, the hydrostatic column) and the viscous shear wave: each
-// runs its case and judges every check against the limit table in validation/cases/<case>.cpp,
+// runs its case and judges every check against the limit table in src/validation/<case>.cpp,
 // where each limit states its source.
 #include <gtest/gtest.h>
 
-#include "validation/cases/convergence.h"
-#include "validation/cases/dam_break.h"
+#include "validation/convergence.h"
+#include "validation/dam_break.h"
 #include "validation/cases/expect_case.h"
-#include "validation/cases/free_fall.h"
-#include "validation/cases/hydrostatic.h"
-#include "validation/cases/momentum.h"
-#include "validation/cases/viscous_shear_wave.h"
+#include "validation/free_fall.h"
+#include "validation/hydrostatic.h"
+#include "validation/momentum.h"
+#include "validation/viscous_shear_wave.h"
 
 namespace gsph::validation {
 namespace {

@@ -17,7 +17,7 @@
 #include "output/case_file.h"
 #include "sim/run_case.h"
 #include "sph/kernels.h"
-#include "validation/cases/case_files.h"
+#include "validation/case_files.h"
 
 namespace gsph::sim {
 namespace {
