@@ -1,14 +1,22 @@
-// Covariance update speed: one update_covariances pass (velocity-gradient gather over the fluid
-// lists + step matrix + Sigma' = A Sigma A^T) on a jittered lattice of spacing 2r with h = 4r, for
-// each integrator and gradient form. Wall-clock rate (the pass is multithreaded). Label: fixed
-// seed 7, threads = OMP default.
+// Covariance update speed on a jittered lattice of spacing 2r with h = 4r. BM_ImplicitEuler... to
+// BM_Cayley...: one update_covariances pass (velocity-gradient gather with the kernel evaluated
+// again + step matrix + Sigma' = A Sigma A^T), for each integrator and gradient form.
+// BM_SimulationStep*: the whole per-step update as the simulation's post-step hook runs it
+// (advance_covariances: gradients from the step's pair table, implicit Euler, stretch limit, one
+// pass), against the same work in separate passes (update_covariances, a copy of every Sigma,
+// limit_covariance_stretch), at the 59k dam break's particle count and at 1M; "Stretched" starts
+// every other Gaussian 3r x r x 0.5r, beyond the limit's bounds (about half of the default case's
+// Gaussians are limited each step), the others r^2 I. Sigma is reset between iterations (untimed).
+// Wall-clock rate (the passes are multithreaded). Label: fixed seed 7, threads = OMP default.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
 #include <random>
 
+#include "gaussian/covariance.h"
 #include "gaussian/covariance_update.h"
+#include "sph/pair_kernels.h"
 
 namespace {
 
@@ -75,6 +83,65 @@ BENCHMARK(BM_ImplicitEulerPlain)->RangeMultiplier(8)->Range(1 << 12, 1 << 18)->U
 BENCHMARK(BM_ImplicitEulerCorrected)->RangeMultiplier(8)->Range(1 << 12, 1 << 18)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_ExponentialPlain)->RangeMultiplier(8)->Range(1 << 12, 1 << 18)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CayleyPlain)->RangeMultiplier(8)->Range(1 << 12, 1 << 18)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+struct StepScene {
+  Scene scene;
+  sph::PairKernels pairs;
+  std::vector<Mat3> initial_covariances;
+};
+
+StepScene step_scene(std::size_t n, bool stretched) {
+  StepScene s{jittered_lattice(n), {}, {}};
+  const double r = 0.25 * s.scene.h;
+  const sph::Kernel kernel(sph::KernelType::cubic_spline, s.scene.h);
+  sph::compute_pair_kernels(s.pairs, kernel, s.scene.particles.position_m, s.scene.particles.mass_kg, {},
+                            s.scene.neighbors);
+  if (stretched)
+    for (std::size_t i = 0; i < n; i += 2)
+      s.scene.particles.covariance_m2[i] = gaussian::covariance_from_scale_rotation(
+          Vec3(3, 1, 0.5) * r, Eigen::Quaterniond(1, 0.1 * (i % 7), 0.2, 0.3));
+  s.initial_covariances = s.scene.particles.covariance_m2;
+  return s;
+}
+
+void run_step(benchmark::State& state, bool fused, bool stretched) {
+  StepScene s = step_scene(static_cast<std::size_t>(state.range(0)), stretched);
+  ParticleSet& p = s.scene.particles;
+  const sph::Kernel kernel(sph::KernelType::cubic_spline, s.scene.h);
+  const gaussian::CovarianceSettings settings;
+  std::vector<Mat3> before;
+  std::size_t limited = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    p.covariance_m2 = s.initial_covariances;
+    state.ResumeTiming();
+    if (fused) {
+      limited = gaussian::advance_covariances(p, s.scene.neighbors.fluid, s.pairs.fluid_grad_w, s.scene.h,
+                                              1e-4, settings).stretch_limited;
+    } else {
+      before = p.covariance_m2;
+      gaussian::update_covariances(p, s.scene.neighbors, kernel, 1e-4, settings);
+      limited = gaussian::limit_covariance_stretch(p, before, s.scene.h, settings.stretch_limit);
+    }
+    benchmark::DoNotOptimize(limited);
+  }
+  state.counters["particle_updates_per_s"] = benchmark::Counter(
+      static_cast<double>(p.size()), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["limited_fraction"] = static_cast<double>(limited) / static_cast<double>(p.size());
+  state.SetLabel("seed 7, threads " + std::to_string(omp_get_max_threads()));
+}
+
+void BM_SimulationStepFused(benchmark::State& state) { run_step(state, true, false); }
+void BM_SimulationStepSeparatePasses(benchmark::State& state) { run_step(state, false, false); }
+void BM_SimulationStepFusedStretched(benchmark::State& state) { run_step(state, true, true); }
+void BM_SimulationStepSeparatePassesStretched(benchmark::State& state) { run_step(state, false, true); }
+
+// 59,319 = the particles of cases/bench/dam_break_59k.json.
+#define GSPH_STEP_SIZES Arg(59319)->Arg(1 << 20)->Unit(benchmark::kMillisecond)->UseRealTime()
+BENCHMARK(BM_SimulationStepFused)->GSPH_STEP_SIZES;
+BENCHMARK(BM_SimulationStepSeparatePasses)->GSPH_STEP_SIZES;
+BENCHMARK(BM_SimulationStepFusedStretched)->GSPH_STEP_SIZES;
+BENCHMARK(BM_SimulationStepSeparatePassesStretched)->GSPH_STEP_SIZES;
 
 }  // namespace
 

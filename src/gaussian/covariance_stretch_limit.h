@@ -31,6 +31,21 @@ void visit_fields(V& v, CovarianceStretchLimit& s) {
            "largest ratio of principal std-devs");
 }
 
+// Bounds one Sigma = V diag(lambda) V^T after an update against its value before the step, as
+// limit_covariance_stretch below (axis_limit_m = max_axis_over_support_radius * h); returns
+// whether it changed Sigma. A cheap bound on the eigenvalues skips the eigen-decomposition where
+// it proves Sigma within the absolute bounds; otherwise the closed-form decomposition decides,
+// and the iterative one where a comparison is within round-off of its threshold.
+bool limit_stretch(Mat3& sigma, const Mat3& before, double axis_limit_m,
+                   const CovarianceStretchLimit& limit);
+
+// True when bounds on the eigenvalues of sigma alone (trace, Frobenius norm, minors; no
+// decomposition) prove it positive definite with lambda_max <= largest_variance_m2 and
+// lambda_max / lambda_min <= max_variance_ratio, with a margin of 1e-9 relative; false can mean
+// either.
+bool certainly_within_absolute_bounds(const Mat3& sigma, double largest_variance_m2,
+                                      double max_variance_ratio);
+
 // Bounds Sigma_i = V diag(lambda) V^T after an update: sqrt(lambda_max) <= max(limit, its value in
 // `before`), and sqrt(lambda_max / lambda) <= max(max_anisotropy, the anisotropy in `before`).
 // Returns how many particles were changed. Deterministic for any thread count.

@@ -1,5 +1,7 @@
 #include "gaussian/covariance_update.h"
 
+#include <limits>
+
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/errors.h"
@@ -8,12 +10,14 @@ namespace gsph::gaussian {
 
 namespace {
 
-// Inverts m (times rhs) unless its reciprocal condition number is below the threshold.
+// (m^-1 rhs) by the closed-form 3x3 inverse unless the reciprocal condition number
+// 1 / (|m|_1 |m^-1|_1) is below the threshold (NaN and inf of a zero determinant count as below).
 std::optional<Mat3> solve_unless_singular(const Mat3& m, const Mat3& rhs, double singular_rcond) {
-  const Eigen::PartialPivLU<Mat3> lu(m);
-  const double rcond = lu.rcond();
+  const Mat3 inverse = m.inverse();  // cofactors over the determinant
+  const double rcond = 1.0 / (m.cwiseAbs().colwise().sum().maxCoeff() *
+                              inverse.cwiseAbs().colwise().sum().maxCoeff());
   if (!(rcond >= singular_rcond)) return std::nullopt;
-  return Mat3(lu.solve(rhs));
+  return Mat3(inverse * rhs);
 }
 
 }  // namespace
@@ -83,6 +87,60 @@ CovarianceUpdateReport update_covariances(ParticleSet& particles, const sph::Nei
   CovarianceUpdateReport report =
       update_covariances_with_gradients(particles, gradients.gradient_1_s, dt_s, settings);
   report.correction_fallbacks = gradients.correction_fallbacks;
+  return report;
+}
+
+CovarianceUpdateReport advance_covariances(ParticleSet& particles,
+                                           const sph::NeighborList& fluid_neighbors,
+                                           std::span<const sph::PairGradient> fluid_grad_w,
+                                           double support_radius_m, double dt_s,
+                                           const CovarianceSettings& settings) {
+  if (!settings.enabled) return {};
+  const std::size_t n = particles.size();
+  GSPH_CHECK(fluid_neighbors.query_count() == n && fluid_grad_w.size() == fluid_neighbors.indices.size(),
+             "the pair gradients of the fluid lists of these particles");
+  if (settings.track_deformation && particles.deformation.empty())
+    particles.deformation.assign(n, Mat3::Identity());
+  const bool track = !particles.deformation.empty();
+  const bool corrected = settings.gradient.form == VelocityGradientForm::corrected;
+  const CovarianceStretchLimit& limit = settings.stretch_limit;
+  const double axis_limit_m = limit.max_axis_over_support_radius * support_radius_m;
+  std::size_t updated = 0, fallbacks = 0, singular = 0, limited = 0;
+  Index first_singular = std::numeric_limits<Index>::max();
+  double max_norm = 0;
+  // Counts, min and max are exact in any order: the report is the same for any thread count.
+#pragma omp parallel for schedule(static) \
+    reduction(+ : updated, fallbacks, singular, limited) reduction(min : first_singular) \
+    reduction(max : max_norm)
+  for (std::size_t k = 0; k < n; ++k) {
+    const Index i = static_cast<Index>(k);
+    const ParticleVelocityGradient l = velocity_gradient_of(
+        gradient_and_moment_from_pairs(particles, fluid_neighbors, fluid_grad_w, i, corrected),
+        settings.gradient);
+    if (l.fell_back) ++fallbacks;
+    max_norm = std::max(max_norm, l.gradient_1_s.norm());
+    const std::optional<Mat3> a =
+        covariance_step_matrix(l.gradient_1_s, dt_s, settings.integrator, settings.singular_rcond);
+    if (!a) {
+      ++singular;
+      first_singular = std::min(first_singular, i);
+      continue;
+    }
+    ++updated;
+    Mat3& sigma = particles.covariance_m2[k];
+    const Mat3 before = sigma;
+    const Mat3 advanced = *a * before * a->transpose();
+    sigma = 0.5 * (advanced + advanced.transpose());
+    if (limit.enabled && limit_stretch(sigma, before, axis_limit_m, limit)) ++limited;
+    if (track) particles.deformation[k] = *a * particles.deformation[k];
+  }
+  CovarianceUpdateReport report;
+  report.updated = updated;
+  report.correction_fallbacks = fallbacks;
+  report.singular = singular;
+  if (singular > 0) report.first_singular_particle = first_singular;
+  report.max_gradient_norm_1_s = max_norm;
+  report.stretch_limited = limited;
   return report;
 }
 

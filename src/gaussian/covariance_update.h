@@ -3,6 +3,7 @@
 // each DFSPH step, one more pass over the fluid neighbour lists.
 #pragma once
 #include <optional>
+#include <span>
 
 #include "core/particle_set.h"
 #include "core/settings_fields.h"
@@ -24,7 +25,7 @@ struct CovarianceSettings {
   bool enabled = true;  // the paper updates Sigma every step
   CovarianceIntegrator integrator = CovarianceIntegrator::implicit_euler;  // the paper's rule
   VelocityGradientSettings gradient;  // keys "velocity_gradient", "min_correction_eigenvalue"
-  // Reciprocal condition number (1-norm estimate) below which the matrix the integrator inverts
+  // Reciprocal condition number 1 / (|M|_1 |M^-1|_1) below which the matrix the integrator inverts
   // counts as singular: that particle's Sigma is kept and the step reported. 1e-10 leaves six
   // digits above double round-off for the solve.
   double singular_rcond = 1e-10;
@@ -65,6 +66,7 @@ struct CovarianceUpdateReport {
   std::size_t singular = 0;              // step matrix singular: Sigma (and F) left unchanged
   std::optional<Index> first_singular_particle;  // index of the first one, for the message
   double max_gradient_norm_1_s = 0;              // max Frobenius norm of L_i
+  std::size_t stretch_limited = 0;  // Sigma changed by the stretch limit (advance_covariances only)
 };
 
 // Sigma_i <- A_i Sigma_i A_i^T (symmetrised), and F_i <- A_i F_i if tracked. Reads x, v, m, rho of
@@ -78,5 +80,18 @@ CovarianceUpdateReport update_covariances_with_gradients(ParticleSet& particles,
                                                          const std::vector<Mat3>& gradients_1_s,
                                                          double dt_s,
                                                          const CovarianceSettings& settings);
+
+// One step of the whole update in one pass over the particles, as the simulation runs it after
+// each step: per particle, L_i from the step's stored pair gradients of the current positions
+// (gradient_and_moment_from_pairs; fluid_grad_w aligned with fluid_neighbors), the step matrix,
+// Sigma_i <- A_i Sigma_i A_i^T (symmetrised), F_i <- A_i F_i if tracked, then the stretch limit
+// (if enabled, h = support_radius_m) against Sigma_i before the step. Deterministic for any thread
+// count. The same as update_covariances followed by limit_covariance_stretch up to the rounding of
+// the stored gradients to single precision and round-off.
+CovarianceUpdateReport advance_covariances(ParticleSet& particles,
+                                           const sph::NeighborList& fluid_neighbors,
+                                           std::span<const sph::PairGradient> fluid_grad_w,
+                                           double support_radius_m, double dt_s,
+                                           const CovarianceSettings& settings);
 
 }  // namespace gsph::gaussian

@@ -1,5 +1,7 @@
 #include "gaussian/velocity_gradient.h"
 
+#include <Eigen/Eigenvalues>
+
 namespace gsph::gaussian {
 
 GradientAndMoment gradient_and_moment(const ParticleSet& particles,
@@ -17,6 +19,39 @@ GradientAndMoment gradient_and_moment(const ParticleSet& particles,
   return out;
 }
 
+GradientAndMoment gradient_and_moment_from_pairs(const ParticleSet& particles,
+                                                 const sph::NeighborList& fluid_neighbors,
+                                                 std::span<const sph::PairGradient> fluid_grad_w,
+                                                 Index i, bool with_moment) {
+  GradientAndMoment out;
+  const Vec3& x_i = particles.position_m[i];
+  const Vec3& v_i = particles.velocity_m_s[i];
+  const Index end = fluid_neighbors.offsets[i + 1];
+  for (Index k = fluid_neighbors.offsets[i]; k < end; ++k) {
+    const Index j = fluid_neighbors.indices[k];
+    const Vec3 grad_w = sph::stored_gradient(fluid_grad_w[k]);
+    const double volume_j = particles.mass_kg[j] / particles.density_kg_m3[j];
+    out.plain_gradient_1_s += (volume_j * (particles.velocity_m_s[j] - v_i)) * grad_w.transpose();
+    if (with_moment)
+      out.moment += (volume_j * (particles.position_m[j] - x_i)) * grad_w.transpose();
+  }
+  return out;
+}
+
+ParticleVelocityGradient velocity_gradient_of(const GradientAndMoment& sums,
+                                              const VelocityGradientSettings& settings) {
+  if (settings.form != VelocityGradientForm::corrected) return {sums.plain_gradient_1_s, false};
+  // G is symmetric in exact arithmetic (radial kernel); symmetrise away the round-off.
+  const Mat3 g = 0.5 * (sums.moment + sums.moment.transpose());
+  const Eigen::SelfAdjointEigenSolver<Mat3> eigen(g);
+  const double smallest = eigen.eigenvalues().minCoeff();
+  if (!(smallest >= settings.min_correction_eigenvalue)) return {sums.plain_gradient_1_s, true};
+  // L G^-1 through the eigendecomposition of G: G^-1 = Q diag(1/lambda) Q^T.
+  const Mat3 g_inverse = eigen.eigenvectors() * eigen.eigenvalues().cwiseInverse().asDiagonal() *
+                         eigen.eigenvectors().transpose();
+  return {sums.plain_gradient_1_s * g_inverse, false};
+}
+
 VelocityGradients compute_velocity_gradients(const ParticleSet& particles,
                                              const sph::NeighborList& fluid_neighbors,
                                              const sph::Kernel& kernel,
@@ -25,28 +60,12 @@ VelocityGradients compute_velocity_gradients(const ParticleSet& particles,
   VelocityGradients out;
   out.gradient_1_s.assign(n, Mat3::Zero());
   std::vector<std::uint8_t> fell_back(n, 0);
-  const bool corrected = settings.form == VelocityGradientForm::corrected;
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
-    const Index i = static_cast<Index>(k);
-    const GradientAndMoment gm = gradient_and_moment(particles, fluid_neighbors, kernel, i);
-    if (!corrected) {
-      out.gradient_1_s[k] = gm.plain_gradient_1_s;
-      continue;
-    }
-    // G is symmetric in exact arithmetic (radial kernel); symmetrise away the round-off.
-    const Mat3 g = 0.5 * (gm.moment + gm.moment.transpose());
-    const Eigen::SelfAdjointEigenSolver<Mat3> eigen(g);
-    const double smallest = eigen.eigenvalues().minCoeff();
-    if (!(smallest >= settings.min_correction_eigenvalue)) {
-      out.gradient_1_s[k] = gm.plain_gradient_1_s;
-      fell_back[k] = 1;
-      continue;
-    }
-    // L G^-1 through the eigendecomposition of G: G^-1 = Q diag(1/lambda) Q^T.
-    const Mat3 g_inverse = eigen.eigenvectors() * eigen.eigenvalues().cwiseInverse().asDiagonal() *
-                           eigen.eigenvectors().transpose();
-    out.gradient_1_s[k] = gm.plain_gradient_1_s * g_inverse;
+    const ParticleVelocityGradient l = velocity_gradient_of(
+        gradient_and_moment(particles, fluid_neighbors, kernel, static_cast<Index>(k)), settings);
+    out.gradient_1_s[k] = l.gradient_1_s;
+    fell_back[k] = l.fell_back ? 1 : 0;
   }
   for (std::uint8_t f : fell_back) out.correction_fallbacks += f;
   return out;

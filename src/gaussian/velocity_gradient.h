@@ -1,11 +1,13 @@
 // SPH estimate of the velocity gradient L_i = dv/dx at each particle, L_ab = dv_a / dx_b: the
 // paper's plain form and a form corrected to be exact for linear velocity fields.
 #pragma once
+#include <span>
 #include <vector>
 
 #include "core/particle_set.h"
 #include "sph/kernels.h"
 #include "sph/neighborhood.h"
+#include "sph/pair_kernels.h"
 
 namespace gsph::gaussian {
 
@@ -47,5 +49,23 @@ struct GradientAndMoment {
 GradientAndMoment gradient_and_moment(const ParticleSet& particles,
                                       const sph::NeighborList& fluid_neighbors,
                                       const sph::Kernel& kernel, Index i);
+
+// The same sums from the step's stored pair gradients grad_i W_ij (sph::PairKernels::fluid_grad_w,
+// aligned with fluid_neighbors) instead of a second kernel evaluation; they are rounded to single
+// precision (sph/pair_kernels.h), so L_i differs from gradient_and_moment's by at most 6e-8 of
+// sum_j |V_j (v_j - v_i)| |grad_i W_ij|. The moment is summed only when with_moment (it reads x).
+GradientAndMoment gradient_and_moment_from_pairs(const ParticleSet& particles,
+                                                 const sph::NeighborList& fluid_neighbors,
+                                                 std::span<const sph::PairGradient> fluid_grad_w,
+                                                 Index i, bool with_moment);
+
+// L_i of the chosen form from particle i's sums: the plain L_i, or L_i G_i^-1 when G_i's smallest
+// eigenvalue reaches min_correction_eigenvalue (fell_back otherwise).
+struct ParticleVelocityGradient {
+  Mat3 gradient_1_s;
+  bool fell_back = false;  // corrected form requested, plain kept (G_i ill-conditioned)
+};
+ParticleVelocityGradient velocity_gradient_of(const GradientAndMoment& sums,
+                                              const VelocityGradientSettings& settings);
 
 }  // namespace gsph::gaussian

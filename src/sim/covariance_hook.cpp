@@ -5,13 +5,11 @@
 namespace gsph::sim {
 
 PostStepHook covariance_update_hook(const gaussian::CovarianceSettings& settings) {
-  return [settings, before = std::vector<Mat3>()](const PostStepContext& context) mutable {
-    if (settings.stretch_limit.enabled) before = context.fluid.covariance_m2;
-    const gaussian::CovarianceUpdateReport report = gaussian::update_covariances(
-        context.fluid, context.neighbors, context.kernel, context.dt_s, settings);
-    const std::size_t limited = gaussian::limit_covariance_stretch(
-        context.fluid, before, context.kernel.support_radius_m(), settings.stretch_limit);
-    context.stats.stretch_limited = static_cast<long>(limited);
+  return [settings](const PostStepContext& context) {
+    const gaussian::CovarianceUpdateReport report = gaussian::advance_covariances(
+        context.fluid, context.neighbors.fluid, context.kernels.fluid_grad_w,
+        context.kernel.support_radius_m(), context.dt_s, settings);
+    context.stats.stretch_limited = static_cast<long>(report.stretch_limited);
     if (report.singular > 0)
       std::fprintf(stderr,
                    "warning: step %ld: covariance step matrix singular for %zu particles (first: "

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <random>
 
+#include "gaussian/covariance.h"
 #include "gaussian/covariance_stretch_limit.h"
 #include "gaussian/covariance_update.h"
 
@@ -107,6 +109,40 @@ TEST(CovarianceStretchLimit, DisabledChangesNothing) {
   off.enabled = false;
   EXPECT_EQ(limit_covariance_stretch(p, {kRadius * kRadius * Mat3::Identity()}, kSupport, off), 0u);
   EXPECT_EQ(p.covariance_m2[0], after);
+}
+
+}  // namespace
+}  // namespace gsph::gaussian
+
+namespace gsph::gaussian {
+namespace {
+
+// The cheap bound may only skip what the eigen-decomposition would skip: over random SPD
+// matrices around the bounds, "certainly within" implies within by the solver's eigenvalues, and
+// it does prove the seeded sphere and mildly stretched Gaussians within (where it saves the work).
+TEST(CovarianceStretchLimit, CheapBoundOnlySkipsGaussiansWithinTheBounds) {
+  const double largest = std::pow(2 * kRadius, 2), ratio = 16;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int proven = 0, outside = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const Vec3 scale = Vec3(2.2 + 0.3 * u(rng), 1.0 + 0.8 * u(rng), 0.6 + 0.5 * u(rng)) * kRadius;
+    const Mat3 sigma = covariance_from_scale_rotation(
+        scale, Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng) + 1e-3));
+    const Vec3 v = variances(sigma);
+    const bool within = v[2] <= largest && v[0] * ratio >= v[2];
+    const bool cheap = certainly_within_absolute_bounds(sigma, largest, ratio);
+    if (cheap) ++proven;
+    if (!within) ++outside;
+    EXPECT_FALSE(cheap && !within) << trial;
+  }
+  EXPECT_GT(outside, 1000);  // the trials straddle the bounds
+  EXPECT_GT(proven, 500);  // 786 of the 20000 trials are proven within
+  EXPECT_TRUE(certainly_within_absolute_bounds(kRadius * kRadius * Mat3::Identity(), largest, ratio));
+  const Mat3 stretched = rotation() * Vec3(1.5, 1.0, 0.8).cwiseAbs2().asDiagonal() *
+                         rotation().transpose() * (kRadius * kRadius);
+  EXPECT_TRUE(certainly_within_absolute_bounds(stretched, largest, ratio));
+  EXPECT_FALSE(certainly_within_absolute_bounds(-stretched, largest, ratio));  // not positive definite
 }
 
 }  // namespace

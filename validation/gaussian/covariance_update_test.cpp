@@ -158,6 +158,128 @@ TEST(CovarianceUpdate, SameResultForOneAndTwoThreads) {
   EXPECT_EQ(r1.max_gradient_norm_1_s, r2.max_gradient_norm_1_s);
 }
 
+// A jittered cloud in a random velocity field, half of its Gaussians beyond the stretch limit's
+// absolute bounds, with its neighbour lists and pair table (as a simulation step has them).
+struct StepScene {
+  ParticleSet particles;
+  sph::Neighborhood neighbors;
+  sph::PairKernels pairs;
+  double h = 0.025;
+};
+
+StepScene step_scene() {
+  StepScene s;
+  s.particles = random_gaussians(600, 8);  // std-devs 5-15, 3-7, 0.5-1.5 mm
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 0.1);
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    s.particles.position_m[i] = Vec3(u(rng), u(rng), u(rng));
+    s.particles.velocity_m_s[i] = Vec3(u(rng), u(rng), u(rng)) * 10.0;
+    s.particles.mass_kg[i] = 1e-3;
+    s.particles.density_kg_m3[i] = 1000;
+    if (i % 2 == 0) s.particles.covariance_m2[i] = 2e-5 * Mat3::Identity();  // within the bounds
+  }
+  sph::update_neighbors(s.neighbors, s.particles.position_m, nullptr, {}, s.h);
+  const sph::Kernel kernel(sph::KernelType::cubic_spline, s.h);
+  sph::compute_pair_kernels(s.pairs, kernel, s.particles.position_m, s.particles.mass_kg, {}, s.neighbors);
+  return s;
+}
+
+CovarianceUpdateReport advance(StepScene& s, double dt_s, const CovarianceSettings& settings) {
+  return advance_covariances(s.particles, s.neighbors.fluid, s.pairs.fluid_grad_w, s.h, dt_s, settings);
+}
+
+TEST(AdvanceCovariances, SameResultForOneAndTwoThreads) {
+  for (VelocityGradientForm form : {VelocityGradientForm::plain, VelocityGradientForm::corrected}) {
+    StepScene one = step_scene();
+    StepScene two = one;
+    CovarianceSettings settings;
+    settings.gradient.form = form;
+    settings.track_deformation = true;
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(1);
+    CovarianceUpdateReport r1, r2;
+    for (int step = 0; step < 3; ++step) r1 = advance(one, 2e-3, settings);
+    omp_set_num_threads(2);
+    for (int step = 0; step < 3; ++step) r2 = advance(two, 2e-3, settings);
+    omp_set_num_threads(threads);
+    EXPECT_EQ(one.particles.covariance_m2, two.particles.covariance_m2);  // bitwise
+    EXPECT_EQ(one.particles.deformation, two.particles.deformation);
+    EXPECT_EQ(r1.stretch_limited, r2.stretch_limited);
+    EXPECT_GT(r1.stretch_limited, 0u);  // the limit ran, not only its cheap skip
+    EXPECT_EQ(r1.correction_fallbacks, r2.correction_fallbacks);
+    EXPECT_EQ(r1.max_gradient_norm_1_s, r2.max_gradient_norm_1_s);
+    EXPECT_EQ(r1.updated, one.particles.size());
+  }
+}
+
+TEST(AdvanceCovariances, IsTheUpdateThenTheLimitWithTheStoredGradients) {
+  // The fused pass is, per particle, exactly the separate passes fed with the same gradients.
+  StepScene fused = step_scene();
+  ParticleSet separate = fused.particles;
+  CovarianceSettings settings;
+  settings.track_deformation = true;
+  std::vector<Mat3> gradients(separate.size());
+  for (Index i = 0; i < separate.size(); ++i)
+    gradients[i] = gradient_and_moment_from_pairs(separate, fused.neighbors.fluid, fused.pairs.fluid_grad_w,
+                                                  i, false).plain_gradient_1_s;
+  const CovarianceUpdateReport report = advance(fused, 2e-3, settings);
+  const std::vector<Mat3> before = separate.covariance_m2;
+  const CovarianceUpdateReport separate_report =
+      update_covariances_with_gradients(separate, gradients, 2e-3, settings);
+  const std::size_t limited = limit_covariance_stretch(separate, before, fused.h, settings.stretch_limit);
+  EXPECT_EQ(fused.particles.covariance_m2, separate.covariance_m2);  // bitwise
+  EXPECT_EQ(fused.particles.deformation, separate.deformation);
+  EXPECT_EQ(report.stretch_limited, limited);
+  EXPECT_GT(limited, 0u);
+  EXPECT_EQ(report.max_gradient_norm_1_s, separate_report.max_gradient_norm_1_s);
+}
+
+TEST(AdvanceCovariances, MatchesTheKernelEvaluatingPathUpToTheGradientRounding) {
+  // update_covariances evaluates grad W again in double; the stored table rounds it to float
+  // (relative 6e-8 per component): L by ~1e-7 relative at most, Sigma = A Sigma A^T by about
+  // 2 dt |L| 1e-7 with dt |L| ~ 0.2 here; a pair table of other positions would differ by % .
+  StepScene fused = step_scene();
+  ParticleSet evaluated = fused.particles;
+  const sph::Kernel kernel(sph::KernelType::cubic_spline, fused.h);
+  const CovarianceSettings settings;
+  const std::vector<Mat3> before = evaluated.covariance_m2;
+  advance(fused, 2e-3, settings);
+  update_covariances(evaluated, fused.neighbors, kernel, 2e-3, settings);
+  limit_covariance_stretch(evaluated, before, fused.h, settings.stretch_limit);
+  double worst = 0, moved = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    worst = std::max(worst, (fused.particles.covariance_m2[i] - evaluated.covariance_m2[i]).norm() /
+                                evaluated.covariance_m2[i].norm());
+    moved = std::max(moved, (evaluated.covariance_m2[i] - before[i]).norm() / before[i].norm());
+  }
+  EXPECT_LT(worst, 1e-7);
+  EXPECT_GT(moved, 1e-2);  // the step does change Sigma
+}
+
+TEST(CovarianceStepMatrix, InvertsTheImplicitMatrices) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const double dt = 1e-2;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Mat3 l = Mat3::NullaryExpr([&] { return 30.0 * u(rng); });
+    const Mat3 m = Mat3::Identity() - dt * l;
+    const std::optional<Mat3> euler = covariance_step_matrix(l, dt, CovarianceIntegrator::implicit_euler, 1e-10);
+    const std::optional<Mat3> cayley = covariance_step_matrix(l, dt, CovarianceIntegrator::cayley, 1e-10);
+    ASSERT_TRUE(euler && cayley);
+    EXPECT_LT((m * *euler - Mat3::Identity()).norm(), 1e-14) << trial;
+    const Mat3 half = 0.5 * dt * l;
+    EXPECT_LT(((Mat3::Identity() - half) * *cayley - (Mat3::Identity() + half)).norm(), 1e-14) << trial;
+  }
+  // I - dt L = diag(c, 1, 1) has rcond = c: singular below the threshold, inverted above it.
+  for (auto [c, invertible] : {std::pair{1e-12, false}, std::pair{1e-9, true}}) {
+    Mat3 l = Mat3::Zero();
+    l(0, 0) = (1 - c) / dt;
+    EXPECT_EQ(covariance_step_matrix(l, dt, CovarianceIntegrator::implicit_euler, 1e-10).has_value(),
+              invertible) << c;
+  }
+}
+
 TEST(CovarianceSettings, ReadsTheCaseFileSection) {
   CovarianceSettings s;
   io::read_settings(nlohmann::json::parse(R"({"integrator": "cayley", "velocity_gradient": "corrected",

@@ -61,6 +61,41 @@ TEST(VelocityGradient, PlainEqualsLTimesMoment) {
   }
 }
 
+TEST(VelocityGradient, StoredPairGradientsGiveTheSameSumsUpToTheirRounding) {
+  // The step's pair table (sph/pair_kernels.h) of the same positions: the sums differ only by
+  // the rounding of each grad W to float, at most 2^-24 per component, i.e. below
+  // 1e-7 sum_j |V_j (v_j - v_i)| |grad W_ij| (1e-7 > sqrt(3) 2^-24).
+  const Mat3 l = general_gradient();
+  const Cloud c = jittered_cloud(l, 4);
+  const sph::Kernel kernel(sph::KernelType::cubic_spline, c.h);
+  sph::PairKernels pairs;
+  sph::compute_pair_kernels(pairs, kernel, c.particles.position_m, c.particles.mass_kg, {}, c.neighbors);
+  double worst_relative = 0;
+  for (Index i = 0; i < c.particles.size(); ++i) {
+    const GradientAndMoment exact = gradient_and_moment(c.particles, c.neighbors.fluid, kernel, i);
+    const GradientAndMoment stored =
+        gradient_and_moment_from_pairs(c.particles, c.neighbors.fluid, pairs.fluid_grad_w, i, true);
+    double velocity_scale = 0, position_scale = 0;
+    sph::for_each_neighbor(i, c.neighbors.fluid, [&](Index j) {
+      const Vec3 r_ij = c.particles.position_m[i] - c.particles.position_m[j];
+      const double volume_grad = c.particles.mass_kg[j] / c.particles.density_kg_m3[j] *
+                                 kernel.gradient(r_ij).norm();
+      velocity_scale += volume_grad * (c.particles.velocity_m_s[j] - c.particles.velocity_m_s[i]).norm();
+      position_scale += volume_grad * r_ij.norm();
+    });
+    EXPECT_LE((stored.plain_gradient_1_s - exact.plain_gradient_1_s).norm(), 1e-7 * velocity_scale) << i;
+    EXPECT_LE((stored.moment - exact.moment).norm(), 1e-7 * position_scale) << i;
+    if (exact.plain_gradient_1_s.norm() > 0)
+      worst_relative = std::max(worst_relative, (stored.plain_gradient_1_s - exact.plain_gradient_1_s).norm() /
+                                                    exact.plain_gradient_1_s.norm());
+    const GradientAndMoment plain_only =
+        gradient_and_moment_from_pairs(c.particles, c.neighbors.fluid, pairs.fluid_grad_w, i, false);
+    EXPECT_EQ(plain_only.plain_gradient_1_s, stored.plain_gradient_1_s);
+    EXPECT_EQ(plain_only.moment, Mat3::Zero());
+  }
+  EXPECT_GT(worst_relative, 0.0);  // the rounding is there: the two paths are not the same numbers
+}
+
 TEST(VelocityGradient, CorrectedIsExactForLinearFields) {
   const Mat3 l = general_gradient();
   for (sph::KernelType type : {sph::KernelType::cubic_spline, sph::KernelType::wendland_c2}) {
