@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 #include <Eigen/Eigenvalues>
 
@@ -17,65 +16,18 @@ namespace {
 // "within" the solvers' eigenvalues say so too.
 constexpr double kBoundMargin = 1e-9;
 
-// The comparisons of the limit's decision. Exact: plain comparisons. Guarded: also notes whether
-// a and b are so close that another solver's eigenvalues (absolute error a few eps of the largest
-// eigenvalue, closed form or iterative alike) could decide the other way.
-struct Comparisons {
-  bool guarded = false;
-  double absolute_tolerance = 0;
-  bool near = false;
-  void note(double a, double b) {
-    if (guarded && std::abs(a - b) <= absolute_tolerance + 1e-9 * std::max(std::abs(a), std::abs(b)))
-      near = true;
-  }
-  bool less_equal(double a, double b) { note(a, b); return a <= b; }
-  bool less(double a, double b) { note(a, b); return a < b; }
-  bool greater(double a, double b) { note(a, b); return a > b; }
+struct Principal {
+  double largest_variance = 0;
+  double anisotropy = 1;  // sqrt(largest / smallest variance)
 };
 
-// The bounded variances from the variances of Sigma (ascending), or nothing if Sigma is within
-// the limit; before_variances() gives those of Sigma before the step (taken only when needed).
-template <class BeforeVariances>
-std::optional<Vec3> bounded_variances(Vec3 lambda, BeforeVariances&& before_variances,
-                                      double axis_limit_m, const CovarianceStretchLimit& limit,
-                                      Comparisons& compare) {
-  const double limit2 = limit.max_anisotropy * limit.max_anisotropy;
-  const double axis2 = axis_limit_m * axis_limit_m;
-  if (compare.less_equal(lambda[2], axis2) && compare.less_equal(lambda[2], lambda[0] * limit2))
-    return std::nullopt;
-  const Vec3 old = before_variances();  // only beyond the absolute bounds
-  const double old_anisotropy = compare.greater(old[0], 0) ? std::sqrt(old[2] / old[0]) : 1e300;
-  const double largest_cap = std::max(axis2, old[2]);
-  const double anisotropy_cap = std::max(limit.max_anisotropy, old_anisotropy);
-  const bool too_long = compare.greater(lambda[2], largest_cap);
-  if (too_long) lambda[2] = largest_cap;
-  const double smallest_allowed = lambda[2] / (anisotropy_cap * anisotropy_cap);
-  const bool too_thin =
-      compare.less(lambda[0], smallest_allowed) || compare.less(lambda[1], smallest_allowed);
-  if (!too_long && !too_thin) return std::nullopt;
-  for (int k = 0; k < 3; ++k) lambda[k] = std::clamp(lambda[k], smallest_allowed, lambda[2]);
-  return lambda;
-}
-
-Mat3 assembled(const Mat3& axes, const Vec3& variances) {
-  const Mat3 bounded = axes * variances.asDiagonal() * axes.transpose();
-  return 0.5 * (bounded + bounded.transpose());
-}
-
-// The limit by the iterative QR eigen-solver (slower, the reference).
-bool limit_stretch_iterative(Mat3& sigma, const Mat3& before, double axis_limit_m,
-                             const CovarianceStretchLimit& limit) {
-  const Eigen::SelfAdjointEigenSolver<Mat3> eigen(sigma);
-  Comparisons exact;
-  const std::optional<Vec3> lambda = bounded_variances(
-      eigen.eigenvalues(),
-      [&] {
-        return Vec3(Eigen::SelfAdjointEigenSolver<Mat3>(before, Eigen::EigenvaluesOnly).eigenvalues());
-      },
-      axis_limit_m, limit, exact);
-  if (!lambda) return false;
-  sigma = assembled(eigen.eigenvectors(), *lambda);
-  return true;
+Principal principal_of(const Mat3& sigma) {
+  const Eigen::SelfAdjointEigenSolver<Mat3> eigen(sigma, Eigen::EigenvaluesOnly);
+  const Vec3 lambda = eigen.eigenvalues();  // ascending
+  Principal p;
+  p.largest_variance = lambda[2];
+  p.anisotropy = lambda[0] > 0 ? std::sqrt(lambda[2] / lambda[0]) : 1e300;
+  return p;
 }
 
 }  // namespace
@@ -101,25 +53,26 @@ bool certainly_within_absolute_bounds(const Mat3& sigma, double largest_variance
 bool limit_stretch(Mat3& sigma, const Mat3& before, double axis_limit_m,
                    const CovarianceStretchLimit& limit) {
   const double limit2 = limit.max_anisotropy * limit.max_anisotropy;
-  if (certainly_within_absolute_bounds(sigma, axis_limit_m * axis_limit_m, limit2)) return false;
-  // Closed-form decomposition (Eigen's computeDirect: trigonometric roots of the characteristic
-  // cubic); where a comparison of the decision is too close to call within round-off, the
-  // iterative solver decides, so the decision is always the iterative solver's.
-  Eigen::SelfAdjointEigenSolver<Mat3> eigen;
-  eigen.computeDirect(sigma);
-  Comparisons guarded{true, 1e-10 * std::max(sigma.norm(), before.norm())};
-  const std::optional<Vec3> lambda = bounded_variances(
-      eigen.eigenvalues(),
-      [&] {
-        Eigen::SelfAdjointEigenSolver<Mat3> old;
-        old.computeDirect(before, Eigen::EigenvaluesOnly);
-        return Vec3(old.eigenvalues());
-      },
-      axis_limit_m, limit, guarded);
-  if (guarded.near || !eigen.eigenvalues().allFinite())
-    return limit_stretch_iterative(sigma, before, axis_limit_m, limit);
-  if (!lambda) return false;
-  sigma = assembled(eigen.eigenvectors(), *lambda);
+  const double axis2 = axis_limit_m * axis_limit_m;
+  if (certainly_within_absolute_bounds(sigma, axis2, limit2)) return false;
+  // The iterative QR solver, not the closed form (computeDirect): the limit makes repeated
+  // eigenvalues (both thin axes clamped alike), where the closed form's eigenvalues lose digits
+  // (measured on the default case: Sigma 50x further from the previous code's).
+  const Eigen::SelfAdjointEigenSolver<Mat3> eigen(sigma);
+  Vec3 lambda = eigen.eigenvalues();  // ascending
+  if (lambda[2] <= axis2 && lambda[0] * limit2 >= lambda[2]) return false;
+  const Principal old = principal_of(before);  // only beyond the absolute bounds
+  const double largest_cap = std::max(axis2, old.largest_variance);
+  const double anisotropy_cap = std::max(limit.max_anisotropy, old.anisotropy);
+  const bool too_long = lambda[2] > largest_cap;
+  if (too_long) lambda[2] = largest_cap;
+  const double smallest_allowed = lambda[2] / (anisotropy_cap * anisotropy_cap);
+  const bool too_thin = lambda[0] < smallest_allowed || lambda[1] < smallest_allowed;
+  if (!too_long && !too_thin) return false;
+  for (int k = 0; k < 3; ++k) lambda[k] = std::clamp(lambda[k], smallest_allowed, lambda[2]);
+  const Mat3& axes = eigen.eigenvectors();
+  const Mat3 bounded = axes * lambda.asDiagonal() * axes.transpose();
+  sigma = 0.5 * (bounded + bounded.transpose());
   return true;
 }
 

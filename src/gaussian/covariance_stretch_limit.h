@@ -34,8 +34,7 @@ void visit_fields(V& v, CovarianceStretchLimit& s) {
 // Bounds one Sigma = V diag(lambda) V^T after an update against its value before the step, as
 // limit_covariance_stretch below (axis_limit_m = max_axis_over_support_radius * h); returns
 // whether it changed Sigma. A cheap bound on the eigenvalues skips the eigen-decomposition where
-// it proves Sigma within the absolute bounds; otherwise the closed-form decomposition decides,
-// and the iterative one where a comparison is within round-off of its threshold.
+// it proves Sigma within the absolute bounds.
 bool limit_stretch(Mat3& sigma, const Mat3& before, double axis_limit_m,
                    const CovarianceStretchLimit& limit);
 

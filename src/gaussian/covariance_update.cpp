@@ -105,6 +105,8 @@ CovarianceUpdateReport advance_covariances(ParticleSet& particles,
   const bool corrected = settings.gradient.form == VelocityGradientForm::corrected;
   const CovarianceStretchLimit& limit = settings.stretch_limit;
   const double axis_limit_m = limit.max_axis_over_support_radius * support_radius_m;
+  std::vector<double> volumes_m3;
+  particle_volumes(particles, volumes_m3);
   std::size_t updated = 0, fallbacks = 0, singular = 0, limited = 0;
   Index first_singular = std::numeric_limits<Index>::max();
   double max_norm = 0;
@@ -114,9 +116,9 @@ CovarianceUpdateReport advance_covariances(ParticleSet& particles,
     reduction(max : max_norm)
   for (std::size_t k = 0; k < n; ++k) {
     const Index i = static_cast<Index>(k);
-    const ParticleVelocityGradient l = velocity_gradient_of(
-        gradient_and_moment_from_pairs(particles, fluid_neighbors, fluid_grad_w, i, corrected),
-        settings.gradient);
+    const GradientAndMoment sums = gradient_and_moment_from_pairs(
+        particles, volumes_m3, fluid_neighbors, fluid_grad_w, i, corrected);
+    const ParticleVelocityGradient l = velocity_gradient_of(sums, settings.gradient);
     if (l.fell_back) ++fallbacks;
     max_norm = std::max(max_norm, l.gradient_1_s.norm());
     const std::optional<Mat3> a =

@@ -20,6 +20,7 @@ GradientAndMoment gradient_and_moment(const ParticleSet& particles,
 }
 
 GradientAndMoment gradient_and_moment_from_pairs(const ParticleSet& particles,
+                                                 std::span<const double> volumes_m3,
                                                  const sph::NeighborList& fluid_neighbors,
                                                  std::span<const sph::PairGradient> fluid_grad_w,
                                                  Index i, bool with_moment) {
@@ -30,12 +31,19 @@ GradientAndMoment gradient_and_moment_from_pairs(const ParticleSet& particles,
   for (Index k = fluid_neighbors.offsets[i]; k < end; ++k) {
     const Index j = fluid_neighbors.indices[k];
     const Vec3 grad_w = sph::stored_gradient(fluid_grad_w[k]);
-    const double volume_j = particles.mass_kg[j] / particles.density_kg_m3[j];
+    const double volume_j = volumes_m3[j];
     out.plain_gradient_1_s += (volume_j * (particles.velocity_m_s[j] - v_i)) * grad_w.transpose();
     if (with_moment)
       out.moment += (volume_j * (particles.position_m[j] - x_i)) * grad_w.transpose();
   }
   return out;
+}
+
+void particle_volumes(const ParticleSet& particles, std::vector<double>& volumes_m3) {
+  const std::size_t n = particles.size();
+  volumes_m3.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) volumes_m3[i] = particles.mass_kg[i] / particles.density_kg_m3[i];
 }
 
 ParticleVelocityGradient velocity_gradient_of(const GradientAndMoment& sums,

@@ -53,11 +53,16 @@ GradientAndMoment gradient_and_moment(const ParticleSet& particles,
 // The same sums from the step's stored pair gradients grad_i W_ij (sph::PairKernels::fluid_grad_w,
 // aligned with fluid_neighbors) instead of a second kernel evaluation; they are rounded to single
 // precision (sph/pair_kernels.h), so L_i differs from gradient_and_moment's by at most 6e-8 of
-// sum_j |V_j (v_j - v_i)| |grad_i W_ij|. The moment is summed only when with_moment (it reads x).
+// sum_j |V_j (v_j - v_i)| |grad_i W_ij|. volumes_m3: V_j = m_j / rho_j of every particle (taken
+// once per step, not once per pair). The moment is summed only when with_moment (it reads x).
 GradientAndMoment gradient_and_moment_from_pairs(const ParticleSet& particles,
+                                                 std::span<const double> volumes_m3,
                                                  const sph::NeighborList& fluid_neighbors,
                                                  std::span<const sph::PairGradient> fluid_grad_w,
                                                  Index i, bool with_moment);
+
+// V_j = m_j / rho_j of every particle, in a parallel pass.
+void particle_volumes(const ParticleSet& particles, std::vector<double>& volumes_m3);
 
 // L_i of the chosen form from particle i's sums: the plain L_i, or L_i G_i^-1 when G_i's smallest
 // eigenvalue reaches min_correction_eigenvalue (fell_back otherwise).

@@ -220,8 +220,10 @@ TEST(AdvanceCovariances, IsTheUpdateThenTheLimitWithTheStoredGradients) {
   CovarianceSettings settings;
   settings.track_deformation = true;
   std::vector<Mat3> gradients(separate.size());
+  std::vector<double> volumes;
+  particle_volumes(separate, volumes);
   for (Index i = 0; i < separate.size(); ++i)
-    gradients[i] = gradient_and_moment_from_pairs(separate, fused.neighbors.fluid, fused.pairs.fluid_grad_w,
+    gradients[i] = gradient_and_moment_from_pairs(separate, volumes, fused.neighbors.fluid, fused.pairs.fluid_grad_w,
                                                   i, false).plain_gradient_1_s;
   const CovarianceUpdateReport report = advance(fused, 2e-3, settings);
   const std::vector<Mat3> before = separate.covariance_m2;

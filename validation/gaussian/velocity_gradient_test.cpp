@@ -70,11 +70,13 @@ TEST(VelocityGradient, StoredPairGradientsGiveTheSameSumsUpToTheirRounding) {
   const sph::Kernel kernel(sph::KernelType::cubic_spline, c.h);
   sph::PairKernels pairs;
   sph::compute_pair_kernels(pairs, kernel, c.particles.position_m, c.particles.mass_kg, {}, c.neighbors);
+  std::vector<double> volumes;
+  particle_volumes(c.particles, volumes);
   double worst_relative = 0;
   for (Index i = 0; i < c.particles.size(); ++i) {
     const GradientAndMoment exact = gradient_and_moment(c.particles, c.neighbors.fluid, kernel, i);
     const GradientAndMoment stored =
-        gradient_and_moment_from_pairs(c.particles, c.neighbors.fluid, pairs.fluid_grad_w, i, true);
+        gradient_and_moment_from_pairs(c.particles, volumes, c.neighbors.fluid, pairs.fluid_grad_w, i, true);
     double velocity_scale = 0, position_scale = 0;
     sph::for_each_neighbor(i, c.neighbors.fluid, [&](Index j) {
       const Vec3 r_ij = c.particles.position_m[i] - c.particles.position_m[j];
@@ -89,7 +91,7 @@ TEST(VelocityGradient, StoredPairGradientsGiveTheSameSumsUpToTheirRounding) {
       worst_relative = std::max(worst_relative, (stored.plain_gradient_1_s - exact.plain_gradient_1_s).norm() /
                                                     exact.plain_gradient_1_s.norm());
     const GradientAndMoment plain_only =
-        gradient_and_moment_from_pairs(c.particles, c.neighbors.fluid, pairs.fluid_grad_w, i, false);
+        gradient_and_moment_from_pairs(c.particles, volumes, c.neighbors.fluid, pairs.fluid_grad_w, i, false);
     EXPECT_EQ(plain_only.plain_gradient_1_s, stored.plain_gradient_1_s);
     EXPECT_EQ(plain_only.moment, Mat3::Zero());
   }
