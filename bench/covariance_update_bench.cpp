@@ -14,7 +14,7 @@
 #include <cmath>
 #include <random>
 
-#include "gaussian/covariance.h"
+#include "core/covariance.h"
 #include "gaussian/covariance_update.h"
 #include "sph/pair_kernels.h"
 
@@ -98,7 +98,7 @@ StepScene step_scene(std::size_t n, bool stretched) {
                             s.scene.neighbors);
   if (stretched)
     for (std::size_t i = 0; i < n; i += 2)
-      s.scene.particles.covariance_m2[i] = gaussian::covariance_from_scale_rotation(
+      s.scene.particles.covariance_m2[i] = covariance_from_scale_rotation(
           Vec3(3, 1, 0.5) * r, Eigen::Quaterniond(1, 0.1 * (i % 7), 0.2, 0.3));
   s.initial_covariances = s.scene.particles.covariance_m2;
   return s;

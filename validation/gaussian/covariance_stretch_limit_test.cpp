@@ -6,7 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <random>
 
-#include "gaussian/covariance.h"
+#include "core/covariance.h"
 #include "gaussian/covariance_stretch_limit.h"
 #include "gaussian/covariance_update.h"
 
