@@ -25,10 +25,13 @@ std::string case_name_of(const std::string& case_file) {
 }
 
 // The fluid of the case: its scene's Gaussians (read, prepared, filled) or its fluid blocks.
-sim::Simulation make_simulation(const sim::CaseSettings& settings, const std::string& case_file) {
+// `scene` receives what summary.json reports of the scene (sim::scene_summary).
+sim::Simulation make_simulation(const sim::CaseSettings& settings, const std::string& case_file,
+                                nlohmann::json& scene) {
   if (settings.scene.ply.empty()) return sim::Simulation(settings);
   sim::SceneReport report;
   ParticleSet fluid = sim::scene_fluid(settings, case_file, &report);
+  scene = sim::scene_summary(report);
   std::fputs(sim::describe_scene(report, settings.scene, sim::lattice_fluid(settings.fluid)).c_str(),
              stderr);
   return sim::Simulation(settings, std::move(fluid));
@@ -61,8 +64,8 @@ int run_run(const RunCommandOptions& options) {
   const std::string run_dir = resume ? options.resume_dir
                               : options.output_dir.empty() ? "runs/" + case_name_of(case_file)
                                                            : options.output_dir;
-  sim::Simulation simulation = make_simulation(settings, case_file);
   sim::RunOptions run_options;
+  sim::Simulation simulation = make_simulation(settings, case_file, run_options.scene);
   // The sinks in the order their files were always written: VTK, PNG, then the archive.
   output::VtkFrameSink vtk(resume ? case_name_of(options.resume_dir) : case_name_of(case_file),
                            settings.fluid.rest_density_kg_m3);

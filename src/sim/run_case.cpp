@@ -21,10 +21,12 @@ bool wants_history(const OutputSettings& out, long step) {
 }
 
 nlohmann::json make_summary(const Simulation& simulation, const RunRecord& record,
+                            const nlohmann::json& scene,
                             const std::string& status, const std::string& message, int frames,
                             double wall_s) {
   nlohmann::json s;
   s["description"] = simulation.settings().description;
+  if (!scene.is_null()) s["scene"] = scene;  // which trained scene ran, and what became of it
   s["status"] = status;
   if (!message.empty()) s["message"] = message;
   s["steps"] = simulation.step_count();
@@ -125,7 +127,7 @@ RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective
     ++frame;
   };
   auto finish = [&](const std::string& status, const std::string& message) {
-    record.summary = make_summary(simulation, record, status, message, frame, wall());
+    record.summary = make_summary(simulation, record, options.scene, status, message, frame, wall());
     if (!options.run_dir.empty()) write_run_files(options.run_dir, record);
     for (FrameSink* sink : options.sinks) sink->finish(record);
   };
@@ -169,7 +171,8 @@ RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective
       }
       if (frame_due) write_frame();
       if (!options.run_dir.empty() && (frame_due || stats.step % out.stats_flush_interval_steps == 0)) {
-        record.summary = make_summary(simulation, record, "running", "", frame, wall());
+        record.summary =
+            make_summary(simulation, record, options.scene, "running", "", frame, wall());
         write_run_files(options.run_dir, record);
       }
       if (options.handle_interrupts && interrupt_requested()) {

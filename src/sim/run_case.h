@@ -2,6 +2,7 @@
 // sinks, keeps the per-step statistics and writes the run directory; shows progress. What is
 // written per frame (VTK, HDF5 archive and checkpoint, PNG) is up to the sinks (src/output/).
 #pragma once
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,7 @@ struct RunOptions {
   bool show_progress = true;        // progress line on stderr
   std::optional<ResumePoint> resume;  // continue an interrupted run in run_dir
   bool handle_interrupts = false;   // SIGINT/SIGTERM: sinks' interrupted(), status "interrupted", stop
+  nlohmann::json scene;             // summary.json "scene" (sim::scene_summary); null: fluid blocks
 };
 
 // Runs until settings().time.end_time_s. On DivergenceError the files and sinks are finished with

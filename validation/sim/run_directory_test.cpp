@@ -16,6 +16,7 @@
 #include "io/case_reader.h"
 #include "output/case_file.h"
 #include "sim/run_case.h"
+#include "sim/scene_fluid.h"
 #include "sph/kernels.h"
 #include "validation/case_files.h"
 
@@ -68,6 +69,7 @@ TEST(RunDirectory, WritesCaseStatsHistoriesSummaryAndFrames) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/run.h5"));  // the archive is a sink (src/output/)
   EXPECT_EQ(io::parse_json_file(dir + "/case.json"), effective);
   EXPECT_EQ(io::parse_json_file(dir + "/summary.json")["status"], "completed");
+  EXPECT_FALSE(io::parse_json_file(dir + "/summary.json").contains("scene"));  // fluid blocks
   const std::string histories = read_text(dir + "/residual_history.csv");
   EXPECT_NE(histories.find("\n3,density,1,"), std::string::npos);
   EXPECT_EQ(sink.frames.front().frame, 0);  // the initial state
@@ -196,6 +198,29 @@ TEST(RunDirectory, FixedStepOverTheCflBoundIsFlagged) {
     EXPECT_EQ(cfl["bound"].get<double>(), 0.4);
     EXPECT_EQ(cfl["flagged"].get<bool>(), std::string(mode) == "fixed") << mode;
   }
+}
+
+// A run of a scene says in summary.json which scene ran and what the pipeline made of it.
+TEST(RunDirectory, SummaryNamesTheScene) {
+  const std::string dir = std::string(GSPH_BINARY_DIR) + "/test_runs/scene_summary";
+  std::filesystem::remove_all(dir);
+  nlohmann::json effective;
+  const output::RunCase run_case = output::load_run_case(validation::case_file_path("dam_break"),
+                                                          {"time.end_time_s=0.002"}, &effective);
+  Simulation simulation(run_case.physics);
+  SceneReport report;
+  report.ply_path = "scenes/garden.ply";
+  report.gaussians_in_file = 91;
+  report.filled.surface_kept = 40;
+  report.filled.seeded = 7;
+  RunOptions options = quiet_run(run_case, dir);
+  options.scene = scene_summary(report);
+  run_simulation(simulation, effective, options);
+  const nlohmann::json scene = io::parse_json_file(dir + "/summary.json")["scene"];
+  EXPECT_EQ(scene["ply"], "garden.ply");
+  EXPECT_EQ(scene["gaussians_in_file"], 91);
+  EXPECT_EQ(scene["kept"], 40);
+  EXPECT_EQ(scene["seeded"], 7);
 }
 
 }  // namespace
