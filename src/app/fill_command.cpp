@@ -87,7 +87,7 @@ int run_fill(const FillCommandOptions& options) {
   sim::SceneReport report;
   ParticleSet out =
       sim::scene_particles_from_file(options.input_ply, settings.scene, fluid, box, &report);
-  std::fputs(sim::describe_scene(report, settings.scene, fluid).c_str(), stderr);
+  std::fputs(sim::describe_scene(report, settings.scene).c_str(), stderr);
   // A .ply stores no deformation: the scene rotation prepare_scene put there goes into the SH.
   gaussian::bake_deformation_rotation_into_sh(out);
   io::write_particles_ply(options.output_ply, out);

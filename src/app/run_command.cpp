@@ -25,15 +25,17 @@ std::string case_name_of(const std::string& case_file) {
 }
 
 // The fluid of the case: its scene's Gaussians (read, prepared, filled) or its fluid blocks.
-// `scene` receives what summary.json reports of the scene (sim::scene_summary).
-sim::Simulation make_simulation(const sim::CaseSettings& settings, const std::string& case_file,
-                                nlohmann::json& scene) {
+// `scene` receives what summary.json reports of the scene (sim::scene_summary). A radius from
+// scene.particles_across goes into `settings` and the run's case file (`effective`).
+sim::Simulation make_simulation(sim::CaseSettings& settings, const std::string& case_file,
+                                nlohmann::json& effective, nlohmann::json& scene) {
   if (settings.scene.ply.empty()) return sim::Simulation(settings);
   sim::SceneReport report;
   ParticleSet fluid = sim::scene_fluid(settings, case_file, &report);
+  settings.fluid.particle_radius_m = report.fluid.particle_radius_m;
+  effective["fluid"]["particle_radius_m"] = report.fluid.particle_radius_m;
   scene = sim::scene_summary(report);
-  std::fputs(sim::describe_scene(report, settings.scene, sim::lattice_fluid(settings.fluid)).c_str(),
-             stderr);
+  std::fputs(sim::describe_scene(report, settings.scene).c_str(), stderr);
   return sim::Simulation(settings, std::move(fluid));
 }
 
@@ -65,7 +67,7 @@ int run_run(const RunCommandOptions& options) {
                               : options.output_dir.empty() ? "runs/" + case_name_of(case_file)
                                                            : options.output_dir;
   sim::RunOptions run_options;
-  sim::Simulation simulation = make_simulation(settings, case_file, run_options.scene);
+  sim::Simulation simulation = make_simulation(settings, case_file, effective, run_options.scene);
   // The sinks in the order their files were always written: VTK, PNG, then the archive.
   output::VtkFrameSink vtk(resume ? case_name_of(options.resume_dir) : case_name_of(case_file),
                            settings.fluid.rest_density_kg_m3);

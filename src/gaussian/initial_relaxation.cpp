@@ -13,12 +13,22 @@ namespace gsph::gaussian {
 
 namespace {
 
-// Mean over particles of the compressive part of rho / rho0 - 1, in percent (fixed order).
-double mean_compression_percent(const ParticleSet& particles, double rho0) {
-  if (particles.size() == 0) return 0;
-  double sum = 0;
-  for (double rho : particles.density_kg_m3) sum += std::max(rho / rho0 - 1.0, 0.0);
-  return 100.0 * sum / double(particles.size());
+struct Compression {
+  double mean_percent = 0;  // mean over particles of the compressive part of rho / rho0 - 1, in %
+  double max_percent = 0;   // its largest value
+};
+
+Compression measure_compression(const ParticleSet& particles, double rho0) {
+  Compression c;
+  if (particles.size() == 0) return c;
+  double sum = 0;  // fixed order
+  for (double rho : particles.density_kg_m3) {
+    const double compression = std::max(rho / rho0 - 1.0, 0.0);
+    sum += compression;
+    c.max_percent = std::max(c.max_percent, 100.0 * compression);
+  }
+  c.mean_percent = 100.0 * sum / double(particles.size());
+  return c;
 }
 
 }  // namespace
@@ -52,9 +62,14 @@ RelaxationReport relax_particles(ParticleSet& particles, const RelaxationSetting
     sph::compute_density_and_factor(particles, sph::StepPairs{neighbors, kernels, {}}, factor);
   };
   compute_densities();
-  report.initial_compression_percent = mean_compression_percent(particles, rho0);
-  double compression = report.initial_compression_percent;
-  while (report.steps < settings.max_steps && compression > settings.target_compression_percent) {
+  Compression compression = measure_compression(particles, rho0);
+  report.initial_compression_percent = compression.mean_percent;
+  report.initial_max_compression_percent = compression.max_percent;
+  auto relaxed = [&] {
+    return compression.mean_percent <= settings.target_compression_percent &&
+           compression.max_percent <= settings.max_compression_percent;
+  };
+  while (report.steps < settings.max_steps && !relaxed()) {
     // Gravity off and no other force: the density solve alone sets the velocities (BK17 Alg. 3).
     const sph::SolveReport solved =
         sph::solve_density(particles, sph::StepPairs{neighbors, kernels, {}}, factor,
@@ -64,9 +79,10 @@ RelaxationReport relax_particles(ParticleSet& particles, const RelaxationSetting
     for (Vec3& v : particles.velocity_m_s) v *= 1.0 - settings.velocity_damping;
     ++report.steps;
     compute_densities();
-    compression = mean_compression_percent(particles, rho0);
+    compression = measure_compression(particles, rho0);
   }
-  report.final_compression_percent = compression;
+  report.final_compression_percent = compression.mean_percent;
+  report.final_max_compression_percent = compression.max_percent;
   for (std::size_t i = 0; i < particles.size(); ++i)
     report.max_displacement_m =
         std::max(report.max_displacement_m, (particles.position_m[i] - start[i]).norm());

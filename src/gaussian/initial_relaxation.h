@@ -16,6 +16,8 @@ struct RelaxationSettings {
   double dt_s = 1e-3;     // pseudo-time step (the paper's dt)
   double target_compression_percent = 0.1;  // stop when the mean compression of rho / rho0 over
                                             // particles is below this (% of rho0)
+  double max_compression_percent = 1.0;  // ... and the largest one too: a few close pairs in a thin
+                                         // scene barely move the mean but set the first step's speeds
   double velocity_damping = 1.0;  // share of the velocity removed after each step (1: at rest)
 };
 
@@ -26,6 +28,8 @@ void visit_fields(V& v, RelaxationSettings& s) {
   v.number("dt_s", s.dt_s, Range::positive(), "s of pseudo-time");
   v.number("target_compression_percent", s.target_compression_percent, Range::open_closed(0, 100),
            "% of rho0, mean over particles");
+  v.number("max_compression_percent", s.max_compression_percent, Range::open_closed(0, 100),
+           "% of rho0, largest over particles");
   v.number("velocity_damping", s.velocity_damping, Range::closed(0, 1), "share per step");
 }
 
@@ -33,6 +37,8 @@ struct RelaxationReport {
   int steps = 0;
   double initial_compression_percent = 0;  // mean over particles of max(rho / rho0 - 1, 0), in %
   double final_compression_percent = 0;
+  double initial_max_compression_percent = 0;  // max over particles of max(rho / rho0 - 1, 0), in %
+  double final_max_compression_percent = 0;
   double max_displacement_m = 0;  // largest distance a particle moved in total
   int total_density_iterations = 0;
 };

@@ -3,11 +3,21 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "core/errors.h"
 #include "io/ply_convert.h"
 #include "io/ply_reader.h"
 #include "sim/case_settings.h"
 
 namespace gsph::sim {
+
+namespace {
+
+// Outer surface Gaussians that the surface subsampling left out.
+std::size_t subsampled_away(const SceneReport& r) {
+  return r.filled.surface_input - r.filled.buried_dropped - r.filled.surface_kept;
+}
+
+}  // namespace
 
 gaussian::LatticeFluid lattice_fluid(const FluidSettings& fluid) {
   return gaussian::LatticeFluid{fluid.particle_radius_m, fluid.rest_density_kg_m3, fluid.kernel,
@@ -25,14 +35,33 @@ std::string resolve_scene_path(const std::string& ply, const std::string& case_f
   return (std::filesystem::path(case_file).parent_path() / path).lexically_normal().string();
 }
 
+double particle_radius_across(const ParticleSet& prepared, const gaussian::PrepareSettings& prepare,
+                              int particles_across) {
+  GSPH_CHECK(particles_across > 0, "particles_across > 0 (SceneSettings range)");
+  double longest_m = prepare.longest_side_m;
+  if (!prepare.normalize) {
+    Vec3 lo, hi;
+    gaussian::bounding_box(prepared, lo, hi);
+    longest_m = (hi - lo).maxCoeff();
+  }
+  if (!(longest_m > 0))
+    throw InputError("scene", "scene.particles_across",
+                     "a scene with an extent (its centres span no length: set fluid.particle_radius_m)",
+                     std::to_string(particles_across));
+  return longest_m / (2.0 * particles_across);
+}
+
 ParticleSet prepare_and_place(const ParticleSet& gaussians, const gaussian::PrepareSettings& prepare,
-                              const gaussian::LatticeFluid& fluid,
+                              int particles_across, const gaussian::LatticeFluid& fluid,
                               const std::optional<gaussian::ContainerBox>& box,
                               const std::string& scene_name, SceneReport* report) {
   SceneReport local;
   SceneReport& r = report != nullptr ? *report : local;
   ParticleSet prepared = gaussian::prepare_scene(gaussians, prepare, &r.prepared);
-  r.placement_shift_m = gaussian::place_scene(prepared, prepare.place, box, fluid, scene_name);
+  r.fluid = fluid;
+  if (particles_across > 0)
+    r.fluid.particle_radius_m = particle_radius_across(prepared, prepare, particles_across);
+  r.placement_shift_m = gaussian::place_scene(prepared, prepare.place, box, r.fluid, scene_name);
   gaussian::bounding_box(prepared, r.bounds_min_m, r.bounds_max_m);
   return prepared;
 }
@@ -58,9 +87,9 @@ ParticleSet scene_particles_from_file(const std::string& ply_path, const SceneSe
   r.ply_path = ply_path;
   const io::PlyReadResult read = io::read_ply(ply_path);
   r.gaussians_in_file = read.vertices_in_file;
-  const ParticleSet prepared =
-      prepare_and_place(io::to_particle_set(read.cloud), scene.prepare, fluid, box, ply_path, &r);
-  return fill_prepared_scene(prepared, scene, fluid, &r);
+  const ParticleSet prepared = prepare_and_place(io::to_particle_set(read.cloud), scene.prepare,
+                                                 scene.particles_across, fluid, box, ply_path, &r);
+  return fill_prepared_scene(prepared, scene, r.fluid, &r);
 }
 
 ParticleSet scene_fluid(const CaseSettings& settings, const std::string& case_file,
@@ -70,8 +99,7 @@ ParticleSet scene_fluid(const CaseSettings& settings, const std::string& case_fi
                                    report);
 }
 
-std::string describe_scene(const SceneReport& r, const SceneSettings& scene,
-                           const gaussian::LatticeFluid& fluid) {
+std::string describe_scene(const SceneReport& r, const SceneSettings& scene) {
   char line[1024];
   std::string out;
   std::snprintf(line, sizeof line,
@@ -80,7 +108,19 @@ std::string describe_scene(const SceneReport& r, const SceneSettings& scene,
                 r.ply_path.c_str(), r.gaussians_in_file, r.prepared.dropped_low_opacity,
                 scene.prepare.min_opacity, r.prepared.scale,
                 gaussian::fill_mode_name(scene.filling.mode), r.filled.surface_kept, r.filled.seeded,
-                fluid.particle_radius_m);
+                r.fluid.particle_radius_m);
+  out += line;
+  if (scene.particles_across > 0) {
+    std::snprintf(line, sizeof line,
+                  "resolution: %d particles across the scene's longest side give r = %.4g m\n",
+                  scene.particles_across, r.fluid.particle_radius_m);
+    out += line;
+  }
+  std::snprintf(line, sizeof line,
+                "trained Gaussians: %zu in the file, %zu dropped (opacity), %zu replaced by seeds "
+                "(buried), %zu left out by subsampling, %zu kept\n",
+                r.gaussians_in_file, r.prepared.dropped_low_opacity, r.filled.buried_dropped,
+                subsampled_away(r), r.filled.surface_kept);
   out += line;
   if (scene.prepare.place == gaussian::ScenePlacement::on_floor) {
     std::snprintf(line, sizeof line, "placed on the floor: moved by [%.6g, %.6g, %.6g] m\n",
@@ -96,10 +136,11 @@ std::string describe_scene(const SceneReport& r, const SceneSettings& scene,
   }
   if (r.relaxation_ran) {
     std::snprintf(line, sizeof line,
-                  "relaxation: %d steps, mean compression %.4g %% -> %.4g %%, max displacement "
-                  "%.4g m\n",
+                  "relaxation: %d steps, mean compression %.4g %% -> %.4g %%, largest %.4g %% -> "
+                  "%.4g %%, max displacement %.4g m\n",
                   r.relaxed.steps, r.relaxed.initial_compression_percent,
-                  r.relaxed.final_compression_percent, r.relaxed.max_displacement_m);
+                  r.relaxed.final_compression_percent, r.relaxed.initial_max_compression_percent,
+                  r.relaxed.final_max_compression_percent, r.relaxed.max_displacement_m);
     out += line;
   }
   return out;
@@ -108,8 +149,12 @@ std::string describe_scene(const SceneReport& r, const SceneSettings& scene,
 nlohmann::json scene_summary(const SceneReport& r) {
   return {{"ply", std::filesystem::path(r.ply_path).filename().string()},
           {"gaussians_in_file", r.gaussians_in_file},
+          {"dropped_low_opacity", r.prepared.dropped_low_opacity},
+          {"replaced", r.filled.buried_dropped},
+          {"subsampled_away", subsampled_away(r)},
           {"kept", r.filled.surface_kept},
-          {"seeded", r.filled.seeded}};
+          {"seeded", r.filled.seeded},
+          {"particle_radius_m", r.fluid.particle_radius_m}};
 }
 
 }  // namespace gsph::sim

@@ -25,6 +25,9 @@ struct SceneSettings {
   gaussian::FillingSettings filling;
   gaussian::RelaxationSettings relaxation;
   Vec3 initial_velocity_m_s = Vec3::Zero();
+  // Resolution from the scene: this many particles (spacing 2r) along the prepared scene's longest
+  // side sets r, and so fluid.particle_radius_m; 0 keeps fluid.particle_radius_m.
+  int particles_across = 0;
 };
 
 template <class V>
@@ -34,12 +37,15 @@ void visit_fields(V& v, SceneSettings& s) {
   v.section("filling", s.filling);
   v.section("relaxation", s.relaxation);
   v.vec3("initial_velocity_m_s", s.initial_velocity_m_s, Range::any(), "m/s");
+  v.integer("particles_across", s.particles_across, Range::closed(0, 1000),
+            "particles along the longest side (sets fluid.particle_radius_m); 0: keep it");
 }
 
 struct SceneReport {
   std::string ply_path;            // the file read ("" for a scene given in memory)
   std::size_t gaussians_in_file = 0;
   gaussian::PrepareReport prepared;
+  gaussian::LatticeFluid fluid;            // the lattice used (r from scene.particles_across)
   Vec3 placement_shift_m = Vec3::Zero();  // scene.prepare.place = on_floor's move
   Vec3 bounds_min_m = Vec3::Zero();       // the prepared, placed centres' bounding box
   Vec3 bounds_max_m = Vec3::Zero();
@@ -57,10 +63,17 @@ gaussian::LatticeFluid lattice_fluid(const FluidSettings& fluid);
 // The container box of the case; none with boundary.model "none".
 std::optional<gaussian::ContainerBox> container_box(const sph::BoundarySettings& boundary);
 
-// Stage 1 on Gaussians in memory: prepare and place (InputError naming `scene_name` if the scene
+// r such that `particles_across` particles at spacing 2r span the prepared scene's longest side:
+// prepare.longest_side_m when the scene is normalised (exactly, so 50 across 0.5 m gives r = 5 mm
+// to the bit), else the longest side of its centres' bounding box.
+double particle_radius_across(const ParticleSet& prepared, const gaussian::PrepareSettings& prepare,
+                              int particles_across);
+
+// Stage 1 on Gaussians in memory: prepare, choose the lattice (the case's `fluid`, or r from
+// `particles_across` > 0; report->fluid) and place (InputError naming `scene_name` if the scene
 // does not fit the container).
 ParticleSet prepare_and_place(const ParticleSet& gaussians, const gaussian::PrepareSettings& prepare,
-                              const gaussian::LatticeFluid& fluid,
+                              int particles_across, const gaussian::LatticeFluid& fluid,
                               const std::optional<gaussian::ContainerBox>& box,
                               const std::string& scene_name, SceneReport* report = nullptr);
 
@@ -68,14 +81,15 @@ ParticleSet prepare_and_place(const ParticleSet& gaussians, const gaussian::Prep
 ParticleSet fill_prepared_scene(const ParticleSet& prepared, const SceneSettings& scene,
                                 const gaussian::LatticeFluid& fluid, SceneReport* report = nullptr);
 
-// Both stages on the .ply at `ply_path` (scene.ply itself is not read: `gsph fill` passes its input).
+// Both stages on the .ply at `ply_path` (scene.ply itself is not read: `gsph fill` passes its input),
+// with the lattice of stage 1 (report->fluid).
 ParticleSet scene_particles_from_file(const std::string& ply_path, const SceneSettings& scene,
                                       const gaussian::LatticeFluid& fluid,
                                       const std::optional<gaussian::ContainerBox>& box,
                                       SceneReport* report = nullptr);
 
 // The initial fluid of a scene case (`gsph run`): scene.ply resolved against `case_file`, the
-// case's fluid and container.
+// case's fluid and container. With scene.particles_across the simulation must use report->fluid's r.
 ParticleSet scene_fluid(const CaseSettings& settings, const std::string& case_file,
                         SceneReport* report = nullptr);
 
@@ -83,10 +97,10 @@ ParticleSet scene_fluid(const CaseSettings& settings, const std::string& case_fi
 std::string resolve_scene_path(const std::string& ply, const std::string& case_file);
 
 // What the pipeline did, as lines for stderr (the same for run and fill).
-std::string describe_scene(const SceneReport& report, const SceneSettings& scene,
-                           const gaussian::LatticeFluid& fluid);
+std::string describe_scene(const SceneReport& report, const SceneSettings& scene);
 
-// {"ply": file name, "gaussians_in_file", "kept", "seeded"}: the scene's entry of a run summary.
+// The scene's entry of a run summary: {"ply": file name, "gaussians_in_file", "dropped_low_opacity",
+// "replaced" (buried, by seeds), "subsampled_away", "kept", "seeded", "particle_radius_m"}.
 nlohmann::json scene_summary(const SceneReport& report);
 
 }  // namespace gsph::sim

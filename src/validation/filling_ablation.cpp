@@ -221,7 +221,8 @@ AblationScene donut_scene() {
   donut.particle_radius_m = 0.01;
   donut.surface =
       sim::prepare_and_place(io::to_particle_set(io::read_ply(donut_scene_path()).cloud),
-                             gaussian::PrepareSettings{}, gaussian::LatticeFluid{donut.particle_radius_m},
+                             gaussian::PrepareSettings{}, 0,
+                             gaussian::LatticeFluid{donut.particle_radius_m},
                              std::nullopt, donut_scene_path());
   return donut;
 }

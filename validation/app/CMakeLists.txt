@@ -18,5 +18,5 @@ set_tests_properties(FullDisk.ClearErrorAndArchiveStaysReadable PROPERTIES LABEL
 # `gsph render` and `gsph fill` from their command lines: flag ranges, output paths, SH rotation.
 gsph_add_test(command_inputs_test
   SOURCES command_inputs_test.cpp ${GSPH_SOURCE_DIR}/src/app/render_command.cpp
-          ${GSPH_SOURCE_DIR}/src/app/fill_command.cpp
+          ${GSPH_SOURCE_DIR}/src/app/fill_command.cpp ${GSPH_SOURCE_DIR}/src/app/run_command.cpp
   LIBS gsph_render gsph_gaussian gsph_io gsph_sim gsph_output CLI11::CLI11)

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -12,11 +13,15 @@
 
 #include "app/fill_command.h"
 #include "app/render_command.h"
+#include "app/run_command.h"
 #include "core/errors.h"
 #include "gaussian/spherical_harmonics.h"
 #include "io/ply_convert.h"
 #include "io/ply_reader.h"
 #include "io/ply_writer.h"
+#include "io/run_archive.h"
+#include "render/camera.h"
+#include "render/rasterizer.h"
 #include "output/case_file.h"
 #include "sim/case_settings.h"
 #include "sim/scene_fluid.h"
@@ -167,6 +172,40 @@ TEST(FillCommand, RotationTurnsTheShWithTheScene) {
   EXPECT_LT(max_difference, 2e-6);
 }
 
+// The done-when of the rotated fill, in pixels: the filled, turned scene seen from the turned
+// camera is the input seen from the original camera. A real-layout degree-3 file of 400 Gaussians
+// about 0.1 m wide in a 2 m cube.
+TEST(FillCommand, RotatedFillLooksTheSameFromTheRotatedCamera) {
+  const std::string dir = scratch_dir("fill_rotation_pixels");
+  io::GaussianCloud cloud = io::testing::random_cloud(400, 3, false, 11);
+  for (float& v : cloud.position) v *= 0.1f;
+  for (float& v : cloud.log_scale) v += 2.5f;
+  io::write_ply(dir + "/in.ply", cloud);
+  ASSERT_EQ(command_error({"fill", dir + "/in.ply", "-o", dir + "/out.ply", "--set", "scene.prepare.min_opacity=0",
+                           "--set", "scene.prepare.normalize=false", "--set", "scene.prepare.rotation_axis=[1,2,3]",
+                           "--set", "scene.prepare.rotation_angle_deg=70", "--set", "scene.filling.mode=none",
+                           "--set", "scene.filling.subsampling=none"}),
+            "");
+  const Mat3 rotation =
+      Eigen::AngleAxisd(70 * std::numbers::pi / 180, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const Vec3 eye(0.3, -4, 1.2), up(0, 0, 1);
+  const double fov = 40 * std::numbers::pi / 180;
+  const render::Image original = render::rasterize(
+      io::to_particle_set(cloud), render::look_at_camera(eye, Vec3::Zero(), up, fov, 96, 96), {});
+  const render::Image turned =
+      render::rasterize(io::to_particle_set(io::read_ply(dir + "/out.ply").cloud),
+                        render::look_at_camera(rotation * eye, Vec3::Zero(), rotation * up, fov, 96, 96), {});
+  double max_difference = 0, covered = 0;
+  for (std::size_t k = 0; k < original.rgb.size(); ++k)
+    max_difference = std::max(max_difference, double(std::abs(original.rgb[k] - turned.rgb[k])));
+  for (float a : original.alpha) covered += a > 0.5f ? 1 : 0;
+  EXPECT_GT(covered, 0.2 * original.alpha.size());  // the scene fills the view
+  RecordProperty("max_pixel_difference", std::to_string(max_difference));
+  // Positions and SH are written as float: colours agree to float rounding, far below one 8-bit
+  // level (1/255 = 3.9e-3). With the SH written unturned the difference is of order 1.
+  EXPECT_LT(max_difference, 0.5 / 255) << max_difference;
+}
+
 const std::string kDonutPly = std::string(GSPH_SOURCE_DIR) + "/cases/scenes/gshairlod_donut_fused.ply";
 
 // A case with the donut at r = 0.02, placed on the floor of its box and relaxed with a kernel and
@@ -217,6 +256,49 @@ TEST(FillCommand, SceneOutsideTheCaseBoxIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.ply"));
   // The run refuses it the same way.
   EXPECT_THROW(sim::scene_fluid(output::load_run_case(case_file, {}).physics, case_file), InputError);
+}
+
+// scene.particles_across sets r from the scene: the donut normalised to a 1 m longest side with 20
+// particles across is the fill at r = 1 / 40 m, bit for bit.
+TEST(FillCommand, ParticlesAcrossSetsTheRadius) {
+  const std::string dir = scratch_dir("fill_particles_across");
+  ASSERT_EQ(command_error({"fill", kDonutPly, "-o", dir + "/across.ply", "--set", "scene.particles_across=20"}), "");
+  ASSERT_EQ(command_error({"fill", kDonutPly, "-o", dir + "/radius.ply", "--set", "fluid.particle_radius_m=0.025"}), "");
+  EXPECT_EQ(read_bytes(dir + "/across.ply"), read_bytes(dir + "/radius.ply"));
+  ASSERT_EQ(command_error({"fill", kDonutPly, "-o", dir + "/default.ply"}), "");
+  EXPECT_NE(read_bytes(dir + "/across.ply"), read_bytes(dir + "/default.ply"));
+}
+
+// The run simulates at the derived r (mass, kernel, walls) and says so in case.json and
+// summary.json, with the trained Gaussians' accounting.
+TEST(RunCommand, ParticlesAcrossSetsTheRadiusOfTheRun) {
+  const std::string dir = scratch_dir("run_particles_across");
+  const std::string case_file = dir + "/case.json";
+  std::ofstream(case_file) << R"({"scene": {"ply": ")" << kDonutPly << R"(", "particles_across": 10,
+      "prepare": {"longest_side_m": 0.5, "center_m": [0.5, 0.5, 0.3]}},
+    "fluid": {"particle_radius_m": 0.005},
+    "time": {"mode": "fixed", "dt_s": 1e-3, "end_time_s": 0.002},
+    "boundary": {"model": "aabb", "box_min_m": [0, 0, 0], "box_max_m": [1, 1, 0.8]}})";
+  RunCommandOptions options;
+  options.case_file = case_file;
+  options.output_dir = dir + "/run";
+  options.quiet = true;
+  ASSERT_EQ(run_run(options), 0);
+  const nlohmann::json summary = nlohmann::json::parse(read_bytes(dir + "/run/summary.json"));
+  const nlohmann::json& scene = summary.at("scene");
+  EXPECT_EQ(scene.at("particle_radius_m").get<double>(), 0.025);
+  EXPECT_EQ(scene.at("gaussians_in_file").get<std::size_t>(),
+            scene.at("dropped_low_opacity").get<std::size_t>() + scene.at("replaced").get<std::size_t>() +
+                scene.at("subsampled_away").get<std::size_t>() + scene.at("kept").get<std::size_t>());
+  const nlohmann::json written = nlohmann::json::parse(read_bytes(dir + "/run/case.json"));
+  EXPECT_EQ(written.at("fluid").at("particle_radius_m").get<double>(), 0.025);
+  // Frame 0's SPH densities reach rho0 in the bulk with the derived lattice's mass and kernel
+  // (more where unrelaxed surface Gaussians crowd the seeds); with the case's r = 5 mm kept in the
+  // simulation a particle would see only itself (318 kg/m^3).
+  const ParticleSet first = io::read_frame(dir + "/run/run.h5", 0);
+  ASSERT_GT(first.size(), 0u);
+  const double densest = *std::max_element(first.density_kg_m3.begin(), first.density_kg_m3.end());
+  EXPECT_GT(densest, 950.0);
 }
 
 TEST(FillCommand, OldKeysAreRefusedWithTheCaseKey) {

@@ -50,5 +50,24 @@ TEST(InitialRelaxation, CompressedBlockRelaxesAndIsThreadIndependent) {
   EXPECT_EQ(a.final_compression_percent, b.final_compression_percent);
 }
 
+// A thin real scene: the bulk at rest spacing, one particle 0.3 x 2r from its neighbour. The mean
+// compression stays under the 0.1 % target, so a relaxation that stops on the mean alone leaves the
+// pair, which the first simulation step then throws apart.
+TEST(InitialRelaxation, SingleClosePairIsPushedApart) {
+  LatticeFluid fluid;
+  const double spacing = 2 * fluid.particle_radius_m;
+  ParticleSet set = cubic_block(12, spacing);
+  const std::size_t moved = 6 + 12 * (6 + 12 * 6);  // an interior particle (6, 6, 6)
+  const std::size_t partner = moved + 1;            // its +x neighbour
+  set.position_m[moved].x() += 0.7 * spacing;
+  RelaxationSettings settings;
+  const RelaxationReport report = relax_particles(set, settings, fluid);
+  EXPECT_LT(report.initial_compression_percent, settings.target_compression_percent);
+  EXPECT_GT(report.initial_max_compression_percent, 10 * settings.max_compression_percent);
+  EXPECT_GT(report.steps, 0);
+  EXPECT_LE(report.final_max_compression_percent, settings.max_compression_percent);
+  EXPECT_GT((set.position_m[partner] - set.position_m[moved]).norm(), 0.5 * spacing);  // from 0.3
+}
+
 }  // namespace
 }  // namespace gsph::gaussian
