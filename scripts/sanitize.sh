@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # AddressSanitizer + UndefinedBehaviorSanitizer build of the unit tests and the fuzz-corpus replays
-# (build-sanitize/, -O1 -g), then runs them: any sanitizer report fails the test that raised it.
+# (build-sanitize/, -O1 -g1: line tables are enough for the reports and compile about a fifth
+# faster than -g), then runs them: any sanitizer report fails the test that raised it.
 # The validation cases (minutes each under the sanitizers) are left to the normal build.
 # Usage: scripts/sanitize.sh [extra ctest arguments]
 set -euo pipefail
@@ -10,7 +11,7 @@ bash scripts/deps.sh
 targets=(sanitize_tests)
 extra=()
 [ "${CI:-}" = "true" ] && extra+=(-DGSPH_WERROR=ON)
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DGSPH_SANITIZE=ON "${extra[@]}" >/dev/null
 cmake --build build-sanitize -j "$(nproc)" --target "${targets[@]}"
 # halt_on_error: the first report fails the test; leak checking stays on (the default).

@@ -1,5 +1,5 @@
-add_executable(gsph
-  main.cpp
+# The commands as a library, so the tests link them instead of compiling them again.
+add_library(gsph_commands STATIC
   commands.cpp
   validate_command.cpp
   info_command.cpp
@@ -7,4 +7,7 @@ add_executable(gsph
   fill_command.cpp
   run_command.cpp
 )
-target_link_libraries(gsph PRIVATE gsph_output gsph_render gsph_validation gsph_sim gsph_io CLI11::CLI11)
+target_link_libraries(gsph_commands PUBLIC gsph_output gsph_render gsph_validation gsph_sim gsph_io
+                      CLI11::CLI11)
+add_executable(gsph main.cpp)
+target_link_libraries(gsph PRIVATE gsph_commands)

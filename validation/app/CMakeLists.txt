@@ -1,7 +1,4 @@
-# The app is an executable: its command functions are compiled into the tests directly.
-gsph_add_test(info_command_test
-  SOURCES info_command_test.cpp ${GSPH_SOURCE_DIR}/src/app/info_command.cpp
-  LIBS gsph_io gsph_output)
+gsph_add_test(info_command_test LIBS gsph_commands)
 
 # The malformed-input corpus: every file through the real `gsph`, exit code 2 and a named problem.
 add_test(NAME BadInputs.CorpusRejectedWithExitCode2
@@ -16,7 +13,4 @@ add_test(NAME FullDisk.ClearErrorAndArchiveStaysReadable
 set_tests_properties(FullDisk.ClearErrorAndArchiveStaysReadable PROPERTIES LABELS unit TIMEOUT 600)
 
 # `gsph render` and `gsph fill` from their command lines: flag ranges, output paths, SH rotation.
-gsph_add_test(command_inputs_test
-  SOURCES command_inputs_test.cpp ${GSPH_SOURCE_DIR}/src/app/render_command.cpp
-          ${GSPH_SOURCE_DIR}/src/app/fill_command.cpp ${GSPH_SOURCE_DIR}/src/app/run_command.cpp
-  LIBS gsph_render gsph_gaussian gsph_io gsph_sim gsph_output CLI11::CLI11)
+gsph_add_test(command_inputs_test LIBS gsph_commands)
