@@ -1,5 +1,6 @@
 #include "app/run_command.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -39,6 +40,20 @@ sim::Simulation make_simulation(sim::CaseSettings& settings, const std::string& 
   return sim::Simulation(settings, std::move(fluid));
 }
 
+// A case run on another scene (--set scene.ply=...) no longer describes its own scene: its
+// description becomes what ran (the scene, the case file and every override).
+void describe_replaced_scene(const RunCommandOptions& options, sim::CaseSettings& settings,
+                             nlohmann::json& effective) {
+  const auto sets_scene = [](const std::string& a) { return a.rfind("scene.ply=", 0) == 0; };
+  if (std::none_of(options.overrides.begin(), options.overrides.end(), sets_scene)) return;
+  std::string overrides;
+  for (const std::string& a : options.overrides) overrides += (overrides.empty() ? "" : ", ") + a;
+  settings.description = "The scene " + std::filesystem::path(settings.scene.ply).filename().string() +
+                         " with the settings of " + options.case_file + " (whose description is of " +
+                         "its own scene), overridden by --set " + overrides + ".";
+  effective["description"] = settings.description;
+}
+
 }  // namespace
 
 int run_run(const RunCommandOptions& options) {
@@ -63,6 +78,7 @@ int run_run(const RunCommandOptions& options) {
     settings.scene.ply = std::filesystem::absolute(sim::resolve_scene_path(settings.scene.ply, case_file)).string();
     effective["scene"]["ply"] = settings.scene.ply;
   }
+  if (!resume) describe_replaced_scene(options, settings, effective);
   const std::string run_dir = resume ? options.resume_dir
                               : options.output_dir.empty() ? "runs/" + case_name_of(case_file)
                                                            : options.output_dir;

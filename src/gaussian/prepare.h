@@ -24,6 +24,7 @@ struct PrepareSettings {
   double longest_side_m = 1.0;         // longest bounding-box side after scaling (paper's code: 1)
   Vec3 center_m = Vec3::Zero();        // where the bounding-box centre goes
   ScenePlacement place = ScenePlacement::none;  // none: only check that the scene fits the box
+  double floor_height_m = 0;  // on_floor: the lowest centre's height above the floor; 0: 2r + h
 };
 
 template <class V>
@@ -40,6 +41,8 @@ void visit_fields(V& v, PrepareSettings& s) {
   v.vec3("center_m", s.center_m, Range::any(), "m");
   v.choice("place", s.place, {{"none", ScenePlacement::none}, {"on_floor", ScenePlacement::on_floor}},
            "none (check that it fits the container) | on_floor (centre on the floor of the box)");
+  v.number("floor_height_m", s.floor_height_m, Range::non_negative(),
+           "m, on_floor: lowest centre above the floor (0: the least, 2r + h)");
 }
 
 // The transform applied, x' = scale * R x + translation, and what was dropped. R = R_angle R_up:

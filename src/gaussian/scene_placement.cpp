@@ -22,7 +22,8 @@ double floor_clearance_m(const LatticeFluid& fluid) {
 }
 
 Vec3 place_scene(ParticleSet& scene, ScenePlacement place, const std::optional<ContainerBox>& box,
-                 const LatticeFluid& fluid, const std::string& scene_name) {
+                 const LatticeFluid& fluid, const std::string& scene_name,
+                 double floor_height_m) {
   if (!box) {
     if (place == ScenePlacement::on_floor)
       throw InputError(scene_name, "scene.prepare.place",
@@ -38,7 +39,8 @@ Vec3 place_scene(ParticleSet& scene, ScenePlacement place, const std::optional<C
     const Vec3 scene_centre = 0.5 * (lo + hi);
     shift.x() = box_centre.x() - scene_centre.x();
     shift.y() = box_centre.y() - scene_centre.y();
-    shift.z() = box->min_m.z() + floor_clearance_m(fluid) - lo.z();
+    const double height = floor_height_m > 0 ? floor_height_m : floor_clearance_m(fluid);
+    shift.z() = box->min_m.z() + height - lo.z();
     for (Vec3& x : scene.position_m) x += shift;
     bounding_box(scene, lo, hi);
   }

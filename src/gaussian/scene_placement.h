@@ -23,10 +23,11 @@ double floor_clearance_m(const LatticeFluid& fluid);
 
 // Applies `place` to the scene's positions (covariances and SH do not change under a shift) and
 // checks the result; returns the shift. on_floor centres the bounding box on the box in x and y
-// and lifts its lowest centre to floor_clearance_m above box_min_m.z.
+// and puts its lowest centre `floor_height_m` above box_min_m.z (0: floor_clearance_m).
 // InputError naming `scene_name`, the scene's bounds and the box if the bounds widened by h are
 // not inside the box, or if on_floor is asked for without a box. No box: nothing is checked.
 Vec3 place_scene(ParticleSet& scene, ScenePlacement place, const std::optional<ContainerBox>& box,
-                 const LatticeFluid& fluid, const std::string& scene_name);
+                 const LatticeFluid& fluid, const std::string& scene_name,
+                 double floor_height_m = 0);
 
 }  // namespace gsph::gaussian

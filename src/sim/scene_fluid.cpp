@@ -61,7 +61,8 @@ ParticleSet prepare_and_place(const ParticleSet& gaussians, const gaussian::Prep
   r.fluid = fluid;
   if (particles_across > 0)
     r.fluid.particle_radius_m = particle_radius_across(prepared, prepare, particles_across);
-  r.placement_shift_m = gaussian::place_scene(prepared, prepare.place, box, r.fluid, scene_name);
+  r.placement_shift_m = gaussian::place_scene(prepared, prepare.place, box, r.fluid, scene_name,
+                                              prepare.floor_height_m);
   gaussian::bounding_box(prepared, r.bounds_min_m, r.bounds_max_m);
   return prepared;
 }

@@ -301,6 +301,28 @@ TEST(RunCommand, ParticlesAcrossSetsTheRadiusOfTheRun) {
   EXPECT_GT(densest, 950.0);
 }
 
+// A case run on another scene says so in its description (summary.json, case.json).
+TEST(RunCommand, ReplacedSceneReplacesTheDescription) {
+  const std::string dir = scratch_dir("run_replaced_scene");
+  const std::string case_file = dir + "/case.json";
+  std::ofstream(case_file) << R"({"description": "The bundled torus.", "scene": {"ply": "torus.ply",
+      "prepare": {"longest_side_m": 0.5, "place": "on_floor"}},
+    "fluid": {"particle_radius_m": 0.025}, "time": {"mode": "fixed", "dt_s": 1e-3, "end_time_s": 0.001},
+    "boundary": {"model": "aabb", "box_min_m": [0, 0, 0], "box_max_m": [1, 1, 0.8]}})";
+  RunCommandOptions options;
+  options.case_file = case_file;
+  options.output_dir = dir + "/run";
+  options.overrides = {"scene.ply=" + kDonutPly};
+  options.quiet = true;
+  ASSERT_EQ(run_run(options), 0);
+  for (const char* file : {"/run/summary.json", "/run/case.json"}) {
+    const std::string description =
+        nlohmann::json::parse(read_bytes(dir + file)).at("description").get<std::string>();
+    EXPECT_EQ(description.find("torus"), std::string::npos) << file << ": " << description;
+    EXPECT_NE(description.find("gshairlod_donut_fused.ply"), std::string::npos) << file << ": " << description;
+  }
+}
+
 TEST(FillCommand, OldKeysAreRefusedWithTheCaseKey) {
   const std::string dir = scratch_dir("fill_old_keys");
   const std::pair<std::string, std::string> renamed[] = {

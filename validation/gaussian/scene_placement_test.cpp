@@ -75,6 +75,11 @@ TEST(ScenePlacement, OnFloorCentresTheSceneAndLiftsItsLowestPointToTheStatedHeig
   ParticleSet big = corner_scene(Vec3(0, 0, 0), Vec3(1, 0.5, 0.5));
   EXPECT_THROW(place_scene(big, ScenePlacement::on_floor, kBox, fluid, "s"), InputError);
   EXPECT_THROW(place_scene(scene, ScenePlacement::on_floor, std::nullopt, fluid, "s"), InputError);
+  // A stated height (scene.prepare.floor_height_m) instead of the least one.
+  ParticleSet lifted = corner_scene(Vec3(-0.25, -0.2, -0.1), Vec3(0.25, 0.3, 0.1));
+  place_scene(lifted, ScenePlacement::on_floor, kBox, fluid, "s", 0.1);
+  bounding_box(lifted, lo, hi);
+  EXPECT_NEAR(lo.z(), kBox.min_m.z() + 0.1, 1e-15);
 }
 
 // One degree-1 Gaussian: its file frame's -y must become +z.
