@@ -5,6 +5,7 @@
 #include <optional>
 #include <span>
 
+#include "core/enum_names.h"
 #include "core/particle_set.h"
 #include "core/settings_fields.h"
 #include "gaussian/covariance_stretch_limit.h"
@@ -19,6 +20,11 @@ enum class CovarianceIntegrator {
   exponential,     // A = exp(dt L), exact for a gradient constant over the step
   cayley,          // A = (I - dt L/2)^-1 (I + dt L/2), implicit midpoint; orthogonal for skew L
 };
+inline constexpr EnumName<CovarianceIntegrator> kCovarianceIntegratorNames[] = {
+    {"implicit_euler", CovarianceIntegrator::implicit_euler},
+    {"exponential", CovarianceIntegrator::exponential},
+    {"cayley", CovarianceIntegrator::cayley}};
+
 
 // JSON section "covariance" of a case file.
 struct CovarianceSettings {
@@ -37,10 +43,7 @@ struct CovarianceSettings {
 template <class V>
 void visit_fields(V& v, CovarianceSettings& s) {
   v.boolean("enabled", s.enabled, "update Sigma from the velocity gradient after each step");
-  v.choice("integrator", s.integrator,
-           {{"implicit_euler", CovarianceIntegrator::implicit_euler},
-            {"exponential", CovarianceIntegrator::exponential},
-            {"cayley", CovarianceIntegrator::cayley}},
+  v.choice("integrator", s.integrator, kCovarianceIntegratorNames,
            "step matrix A of Sigma' = A Sigma A^T");
   v.choice("velocity_gradient", s.gradient.form,
            {{"plain", VelocityGradientForm::plain},

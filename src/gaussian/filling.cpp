@@ -12,15 +12,6 @@
 
 namespace gsph::gaussian {
 
-const char* fill_mode_name(FillMode mode) {
-  switch (mode) {
-    case FillMode::none: return "none";
-    case FillMode::paper: return "paper";
-    case FillMode::solid: return "solid";
-  }
-  return "?";
-}
-
 namespace {
 
 // The paper's rule: every node of the 4r grid inside the bounding box whose smoothed opacity

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/enum_names.h"
 #include "core/particle_set.h"
 #include "core/settings_fields.h"
 #include "gaussian/surface_subsampling.h"
@@ -18,6 +19,9 @@ namespace gsph::gaussian {
 // surface band, a flood fill from the grid border finds the exterior, and the enclosed region is
 // seeded on the 2r SPH lattice, at least `margin_factor * r` inside the surface Gaussians.
 enum class FillMode { none, paper, solid };
+
+inline constexpr EnumName<FillMode> kFillModeNames[] = {
+    {"none", FillMode::none}, {"paper", FillMode::paper}, {"solid", FillMode::solid}};
 
 struct FillingSettings {
   FillMode mode = FillMode::solid;
@@ -35,8 +39,7 @@ struct FillingSettings {
 
 template <class V>
 void visit_fields(V& v, FillingSettings& s) {
-  v.choice("mode", s.mode,
-           {{"none", FillMode::none}, {"paper", FillMode::paper}, {"solid", FillMode::solid}},
+  v.choice("mode", s.mode, kFillModeNames,
            "none | paper (the paper's rule: a shell) | solid (flood-filled interior)");
   v.number("grid_spacing_factor", s.grid_spacing_factor, Range::closed(1, 16), "x r");
   v.integer("k_neighbors", s.k_neighbors, Range::closed(1, 64), "nearest surface Gaussians");
@@ -77,6 +80,6 @@ struct FillReport {
 ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settings,
                        double particle_radius_m, FillReport* report = nullptr);
 
-const char* fill_mode_name(FillMode mode);
+inline const char* fill_mode_name(FillMode mode) { return name_of(kFillModeNames, mode); }
 
 }  // namespace gsph::gaussian

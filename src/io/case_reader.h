@@ -2,7 +2,6 @@
 // (core/settings_fields.h). Every error names the file, the key path and what was expected;
 // unknown keys are errors that list the allowed keys.
 #pragma once
-#include <initializer_list>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -10,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/enum_names.h"
 #include "core/errors.h"
 #include "core/settings_fields.h"
 #include "core/types.h"
@@ -27,9 +27,8 @@ class JsonFieldReader {
   void text(const char* key, std::string& value, const char* doc);
   void vec3(const char* key, Vec3& value, Range range, const char* unit);
 
-  template <class E>
-  void choice(const char* key, E& value,
-              std::initializer_list<std::pair<const char*, E>> choices, const char* doc);
+  template <class E, std::size_t N>
+  void choice(const char* key, E& value, const EnumName<E> (&choices)[N], const char* doc);
 
   template <class S>
   void section(const char* key, S& settings);
@@ -64,9 +63,8 @@ class JsonFieldWriter {
   void vec3(const char* key, Vec3& value, Range, const char*) {
     json_[key] = {value.x(), value.y(), value.z()};
   }
-  template <class E>
-  void choice(const char* key, E& value,
-              std::initializer_list<std::pair<const char*, E>> choices, const char*) {
+  template <class E, std::size_t N>
+  void choice(const char* key, E& value, const EnumName<E> (&choices)[N], const char*) {
     for (const auto& [name, option] : choices)
       if (option == value) json_[key] = name;
   }
@@ -122,9 +120,8 @@ class FieldDescriber {
     add(key, "vec3", nlohmann::json({value.x(), value.y(), value.z()}).dump(),
         "each " + range.interval(), unit);
   }
-  template <class E>
-  void choice(const char* key, E& value, std::initializer_list<std::pair<const char*, E>> choices,
-              const char* doc) {
+  template <class E, std::size_t N>
+  void choice(const char* key, E& value, const EnumName<E> (&choices)[N], const char* doc) {
     std::string names, current;
     for (const auto& [name, option] : choices) {
       names += (names.empty() ? "" : ", ") + std::string(name);
@@ -186,9 +183,8 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& file);
 // (numbers, true/false, arrays, quoted strings) and taken as a plain string otherwise.
 void apply_override(nlohmann::json& root, const std::string& assignment);
 
-template <class E>
-void JsonFieldReader::choice(const char* key, E& value,
-                             std::initializer_list<std::pair<const char*, E>> choices,
+template <class E, std::size_t N>
+void JsonFieldReader::choice(const char* key, E& value, const EnumName<E> (&choices)[N],
                              const char*) {
   const nlohmann::json* found = take(key);
   if (found == nullptr) return;

@@ -36,10 +36,7 @@ void visit_fields(V& v, FluidSettings& s) {
   v.number("particle_radius_m", s.particle_radius_m, Range::positive(), "m; lattice spacing 2r");
   v.number("rest_density_kg_m3", s.rest_density_kg_m3, Range::positive(), "kg/m^3");
   v.number("kinematic_viscosity_m2_s", s.kinematic_viscosity_m2_s, Range::non_negative(), "m^2/s");
-  v.choice("kernel", s.kernel,
-           {{"cubic_spline", sph::KernelType::cubic_spline},
-            {"wendland_c2", sph::KernelType::wendland_c2}},
-           "SPH kernel");
+  v.choice("kernel", s.kernel, sph::kKernelNames, "SPH kernel");
   v.number("support_radius_factor", s.support_radius_factor, Range::closed(2, 8), "h / r");
   v.number("xsph_factor", s.xsph_factor, Range::closed(0, 1), "XSPH epsilon");
 }

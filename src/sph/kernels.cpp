@@ -4,10 +4,6 @@
 
 namespace gsph::sph {
 
-const char* kernel_name(KernelType type) {
-  return type == KernelType::cubic_spline ? "cubic_spline" : "wendland_c2";
-}
-
 Kernel::Kernel(KernelType type, double support_radius_m)
     : type_(type), h_(support_radius_m), inverse_h_(1.0 / support_radius_m) {
   GSPH_CHECK(support_radius_m > 0, "the case reader accepts only positive support radii");

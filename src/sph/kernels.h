@@ -5,14 +5,17 @@
 #include <numbers>
 #include <string>
 
+#include "core/enum_names.h"
 #include "core/types.h"
 
 namespace gsph::sph {
 
 enum class KernelType { cubic_spline, wendland_c2 };
 
-// The case-file names of the kernel types: "cubic_spline", "wendland_c2".
-const char* kernel_name(KernelType type);
+// The case-file names of the kernel types.
+inline constexpr EnumName<KernelType> kKernelNames[] = {{"cubic_spline", KernelType::cubic_spline},
+                                                        {"wendland_c2", KernelType::wendland_c2}};
+inline const char* kernel_name(KernelType type) { return name_of(kKernelNames, type); }
 
 class Kernel {
  public:

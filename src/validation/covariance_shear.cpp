@@ -23,15 +23,6 @@ Mat3 shear_gradient() {
   return l;
 }
 
-const char* integrator_name(CovarianceIntegrator i) {
-  switch (i) {
-    case CovarianceIntegrator::implicit_euler: return "implicit_euler";
-    case CovarianceIntegrator::exponential: return "exponential";
-    case CovarianceIntegrator::cayley: return "cayley";
-  }
-  return "?";
-}
-
 }  // namespace
 
 CaseResult run_covariance_shear(const CaseOptions& options) {
@@ -51,7 +42,7 @@ CaseResult run_covariance_shear(const CaseOptions& options) {
       run_analytic_updates(lattice.particles, l, kSteps, dt, settings);
       const double error = max_relative_error(lattice.particles.covariance_m2, lattice.initial,
                                               exact_deformation(l, kSteps * dt), {});
-      r.at_most(std::string(integrator_name(integrator)) + ".analytic_L.dt" +
+      r.at_most(std::string(name_of(gaussian::kCovarianceIntegratorNames, integrator)) + ".analytic_L.dt" +
                     (dt == 0.01 ? "0.01" : "0.25") + ".max_rel_frobenius_error",
                 error, 1e-12,
                 "nilpotent L, every step exact (docs/validation.md#covariance_shear); "
