@@ -133,17 +133,22 @@ TEST(FillCommand, OutputMustBeAPly) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/out.png"));
 }
 
+// `gsph fill DIR/in.ply -o DIR/out.ply` turning the scene by 70 deg about (1, 2, 3) and keeping
+// every Gaussian where it is otherwise (no cull, normalisation, filling or subsampling).
+std::string fill_turned_70_degrees(const std::string& dir) {
+  return command_error({"fill", dir + "/in.ply", "-o", dir + "/out.ply", "--set", "scene.prepare.min_opacity=0",
+                        "--set", "scene.prepare.normalize=false", "--set", "scene.prepare.rotation_axis=[1,2,3]",
+                        "--set", "scene.prepare.rotation_angle_deg=70", "--set", "scene.filling.mode=none",
+                        "--set", "scene.filling.subsampling=none"});
+}
+
 // The filled file is a static 3DGS scene: its view-dependent colour along d must be the input's
 // along R^T d, R the scene rotation, as the renderer shows the turned scene during a run.
 TEST(FillCommand, RotationTurnsTheShWithTheScene) {
   const std::string dir = scratch_dir("fill_rotation");
   const io::GaussianCloud cloud = io::testing::random_cloud(24, 3, false, 5);
   io::write_ply(dir + "/in.ply", cloud);
-  ASSERT_EQ(command_error({"fill", dir + "/in.ply", "-o", dir + "/out.ply", "--set", "scene.prepare.min_opacity=0",
-                           "--set", "scene.prepare.normalize=false", "--set", "scene.prepare.rotation_axis=[1,2,3]",
-                           "--set", "scene.prepare.rotation_angle_deg=70", "--set", "scene.filling.mode=none",
-                           "--set", "scene.filling.subsampling=none"}),
-            "");
+  ASSERT_EQ(fill_turned_70_degrees(dir), "");
   const ParticleSet in = io::to_particle_set(cloud);
   const ParticleSet out = io::to_particle_set(io::read_ply(dir + "/out.ply").cloud);
   ASSERT_EQ(out.size(), in.size());
@@ -181,11 +186,7 @@ TEST(FillCommand, RotatedFillLooksTheSameFromTheRotatedCamera) {
   for (float& v : cloud.position) v *= 0.1f;
   for (float& v : cloud.log_scale) v += 2.5f;
   io::write_ply(dir + "/in.ply", cloud);
-  ASSERT_EQ(command_error({"fill", dir + "/in.ply", "-o", dir + "/out.ply", "--set", "scene.prepare.min_opacity=0",
-                           "--set", "scene.prepare.normalize=false", "--set", "scene.prepare.rotation_axis=[1,2,3]",
-                           "--set", "scene.prepare.rotation_angle_deg=70", "--set", "scene.filling.mode=none",
-                           "--set", "scene.filling.subsampling=none"}),
-            "");
+  ASSERT_EQ(fill_turned_70_degrees(dir), "");
   const Mat3 rotation =
       Eigen::AngleAxisd(70 * std::numbers::pi / 180, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   const Vec3 eye(0.3, -4, 1.2), up(0, 0, 1);
