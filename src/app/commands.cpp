@@ -38,6 +38,12 @@ void register_commands(CLI::App& cli) {
   validate->add_option("names", s.validate.names, "case names (default: all)");
   validate->add_flag("--json", s.validate.json, "one JSON object per case");
   validate->add_option("--report", s.validate.report_dir, "directory for CSV report files");
+  validate->add_option("--ensemble", s.validate.ensemble,
+                       "also run N starts moved by 1e-9 of the spacing; writes each metric's noise band");
+  validate->add_option("--baseline", s.validate.baseline_file,
+                       "compare every metric with this `--json` output; exit 1 on a regression");
+  validate->add_option("--noise", s.validate.noise_file,
+                       "with --baseline: noise bands from this file (default: the baseline's own)");
   CLI::App* info = cli.add_subcommand("info", "summary of a 3DGS .ply or a run archive (run.h5)");
   info->add_option("file", s.info.file, ".ply or run.h5");
   info->add_flag("--case-reference", s.info.case_reference,

@@ -1,6 +1,8 @@
 # The validation cases: setup + metrics + limits, shared by the GoogleTest suites and `gsph validate`.
 add_library(gsph_validation
   case_result.cpp
+  ensemble.cpp
+  baseline.cpp
   registry.cpp
   kernel_moments.cpp
   small_dam_break.cpp

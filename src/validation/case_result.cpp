@@ -19,6 +19,16 @@ bool Metric::passed() const {
   return false;
 }
 
+double margin(const Metric& m) {
+  if (m.report_only) return 0;
+  switch (m.comparison) {
+    case Comparison::at_most: return m.limit - m.value;
+    case Comparison::at_least: return m.value - m.limit;
+    case Comparison::near: return m.limit - std::abs(m.value - m.target);
+  }
+  return 0;
+}
+
 bool CaseResult::passed() const {
   bool any_check = false;
   for (const Metric& m : metrics) {
@@ -72,6 +82,7 @@ std::string to_json_line(const CaseResult& result) {
                                                   : nlohmann::json(nullptr)},
                           {"source", m.source}};
     if (m.comparison == Comparison::near && !m.report_only) row["target"] = m.target;
+    if (m.noise_band >= 0) row["noise_band"] = m.noise_band;
     metrics.push_back(row);
   }
   nlohmann::json line{{"case", result.name}, {"passed", result.passed()}, {"metrics", metrics}};

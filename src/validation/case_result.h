@@ -17,6 +17,7 @@ struct Metric {
   Comparison comparison = Comparison::at_most;
   std::string source;  // where the limit comes from
   bool report_only = false;  // a reported number: no limit, never a pass (docs/validation.md)
+  double noise_band = -1;    // run-to-run spread from a noise ensemble; < 0 = not measured
 
   bool is_check() const { return !report_only; }
   // Only for checks: value within the limit (a NaN fails).
@@ -51,8 +52,12 @@ struct CaseEntry {
 const std::vector<CaseEntry>& all_cases();
 
 // One JSON object on one line: {"case", "passed", "metrics": [{"name","value","limit","passed","source"}]};
-// a reported row has "limit": null and "passed": null; "notes" (when there are any) lists the notes.
+// a reported row has "limit": null and "passed": null; "notes" (when there are any) lists the notes;
+// a metric with a measured noise band also has "noise_band".
 std::string to_json_line(const CaseResult& result);
+// The signed distance of a check from its limit, positive while it passes (0 for a reported row).
+double margin(const Metric& m);
+
 // Human-readable table: "metric  measured  limit  pass  source" per line.
 std::string to_text(const CaseResult& result);
 // Writes the metric rows as CSV (name,value,comparison,limit,target,passed,source).

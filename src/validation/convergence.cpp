@@ -8,6 +8,7 @@
 #include "io/atomic_file.h"
 #include "sim/simulation.h"
 #include "validation/case_files.h"
+#include "validation/ensemble.h"
 
 namespace gsph::validation {
 
@@ -48,7 +49,7 @@ void append_history(std::string& csv, const char* solve, const sph::SolveReport&
 
 ConvergenceMetrics measure_convergence(long step) {
   const sim::CaseSettings settings = load_shipped_case("convergence");
-  sim::Simulation simulation(settings);
+  sim::Simulation simulation(settings, ensemble_start(settings));
   while (simulation.step_count() < step - 1) simulation.step();
   ConvergenceMetrics m;
   m.divergence_tolerance_percent = settings.solver.divergence.max_divergence_error_percent;

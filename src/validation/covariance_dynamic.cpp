@@ -9,6 +9,7 @@
 #include "gaussian/velocity_gradient.h"
 #include "io/atomic_file.h"
 #include "sim/simulation.h"
+#include "validation/ensemble.h"
 #include "validation/small_dam_break.h"
 
 namespace gsph::validation {
@@ -37,7 +38,8 @@ double quantile(std::vector<double> values, double q) {
 CaseResult run_covariance_dynamic(const CaseOptions& options) {
   CaseResult r;
   r.name = "covariance_dynamic";
-  sim::Simulation simulation(dam_break());
+  const sim::CaseSettings settings = dam_break();
+  sim::Simulation simulation(settings, ensemble_start(settings));
   simulation.spatial_reorder_interval_steps = 0;  // the copies below are indexed like the fluid
   const std::size_t n = simulation.fluid().size();
   const CovarianceIntegrator integrators[3] = {CovarianceIntegrator::implicit_euler,

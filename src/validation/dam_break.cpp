@@ -9,6 +9,7 @@
 #include "io/atomic_file.h"
 #include "sim/simulation.h"
 #include "validation/case_files.h"
+#include "validation/ensemble.h"
 
 namespace gsph::validation {
 
@@ -81,7 +82,7 @@ DamBreakMetrics measure_dam_break(int particles_across, const std::string& csv_p
   overrides.push_back(buffer);
   sim::CaseSettings settings = load_shipped_case("dam_break", overrides);
   if (!configuration.empty()) settings = with_configuration_of(configuration, settings);
-  sim::Simulation simulation(settings);
+  sim::Simulation simulation(settings, ensemble_start(settings));
   const double g = settings.gravity_m_s2.norm();
   DamBreakSeries series;
   const double end = settings.time.end_time_s;

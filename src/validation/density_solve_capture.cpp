@@ -1,11 +1,12 @@
 #include "validation/density_solve_capture.h"
 
 #include "sim/simulation.h"
+#include "validation/ensemble.h"
 
 namespace gsph::validation {
 
 CapturedDensitySolve capture_density_solve(const sim::CaseSettings& settings, double time_s) {
-  sim::Simulation simulation(settings);
+  sim::Simulation simulation(settings, ensemble_start(settings));
   CapturedDensitySolve captured;
   captured.rest_density_kg_m3 = settings.fluid.rest_density_kg_m3;
   bool done = false;

@@ -13,6 +13,7 @@
 #include "sim/scene_fluid.h"
 #include "sim/simulation.h"
 #include "validation/density_slice_image.h"
+#include "validation/ensemble.h"
 #include "validation/filling_shapes.h"
 #include "validation/filling_solid.h"
 
@@ -51,7 +52,9 @@ sim::CaseSettings free_fall_case(double particle_radius_m) {
 // RMS speed relative to the centre-of-mass velocity (equal masses), at the end of each frame.
 std::vector<double> free_fall_jitter(const ParticleSet& initial, double particle_radius_m,
                                      const AblationOptions& options) {
-  sim::Simulation simulation(free_fall_case(particle_radius_m), initial);
+  ParticleSet start = initial;
+  perturb_for_ensemble(start.position_m, 2 * particle_radius_m, ensemble_member());
+  sim::Simulation simulation(free_fall_case(particle_radius_m), std::move(start));
   std::vector<double> jitter;
   for (int frame = 1; frame <= options.frames; ++frame) {
     const double frame_end = frame * options.frame_interval_s;

@@ -7,6 +7,7 @@
 #include "io/case_reader.h"
 #include "sim/simulation.h"
 #include "validation/case_files.h"
+#include "validation/ensemble.h"
 
 namespace gsph::validation {
 
@@ -20,7 +21,7 @@ FreeFallMetrics measure_free_fall(double position_jitter_m) {
   nlohmann::json array = nlohmann::json::array();
   for (auto& b : blocks) array.push_back(io::write_settings(b));
   const sim::CaseSettings settings = load_shipped_case("free_fall", {"fluid_blocks=" + array.dump()});
-  sim::Simulation simulation(settings);
+  sim::Simulation simulation(settings, ensemble_start(settings));
   const Vec3 x0 = centre_of_mass_m(simulation.fluid());
   const Vec3 v0 = settings.fluid_blocks.at(0).velocity_m_s;
   const Vec3 g = settings.gravity_m_s2;

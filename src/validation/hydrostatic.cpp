@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 #include <span>
 
 #include "io/atomic_file.h"
@@ -11,6 +10,7 @@
 #include "sim/initial_state.h"
 #include "sim/simulation.h"
 #include "validation/case_files.h"
+#include "validation/ensemble.h"
 
 namespace gsph::validation {
 
@@ -118,18 +118,6 @@ struct L2 {
   double percent() const { return exact2 > 0 ? 100 * std::sqrt(error2 / exact2) : 1e300; }
 };
 
-// The case's fluid blocks with every coordinate moved by a uniform random 1e-9 of the spacing
-// (seed 0: unmoved): a change no user could call a bug, to sample the chaotic end state.
-ParticleSet perturbed_blocks(const sim::CaseSettings& settings, unsigned seed) {
-  ParticleSet fluid = sim::make_fluid_blocks(settings);
-  if (seed == 0) return fluid;
-  std::mt19937 rng(seed);
-  const double amplitude = 1e-9 * 2 * settings.fluid.particle_radius_m;
-  std::uniform_real_distribution<double> u(-amplitude, amplitude);
-  for (Vec3& x : fluid.position_m) x += Vec3(u(rng), u(rng), u(rng));
-  return fluid;
-}
-
 }  // namespace
 
 double hydrostatic_speed_limit_m_s(const sim::CaseSettings& settings) {
@@ -144,7 +132,10 @@ HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides
 
 HydrostaticMetrics measure_hydrostatic(const sim::CaseSettings& settings,
                                        const std::string& plot_csv_path, unsigned perturbation_seed) {
-  sim::Simulation simulation(settings, perturbed_blocks(settings, perturbation_seed));
+  ParticleSet start = sim::make_fluid_blocks(settings);
+  perturb_for_ensemble(start.position_m, 2 * settings.fluid.particle_radius_m,
+                       perturbation_seed != 0 ? perturbation_seed : ensemble_member());
+  sim::Simulation simulation(settings, std::move(start));
   const double g = settings.gravity_m_s2.norm();
   const double rho0 = settings.fluid.rest_density_kg_m3;
   const double r = settings.fluid.particle_radius_m;
@@ -299,9 +290,11 @@ CaseResult run_hydrostatic_ensemble(const CaseOptions&) {
   CaseResult r;
   r.name = "hydrostatic_ensemble";
   const sim::CaseSettings settings = load_shipped_case("hydrostatic");
-  const unsigned seeds[] = {0, 1, 2};  // the case itself and two perturbed starts
+  // The case itself and two perturbed starts; a noise-ensemble member k runs three others.
+  const unsigned first = 3 * ensemble_member();
   std::vector<HydrostaticMetrics> runs;
-  for (unsigned seed : seeds) runs.push_back(measure_hydrostatic(settings, "", seed));
+  for (unsigned seed = first; seed < first + 3; ++seed)
+    runs.push_back(measure_hydrostatic(settings, "", seed));
   const std::string cite = " (docs/validation.md#hydrostatic_ensemble)";
   auto judge = [&](const std::string& name, double HydrostaticMetrics::*field, double limit,
                    const std::string& what) {

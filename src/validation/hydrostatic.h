@@ -35,7 +35,8 @@ double hydrostatic_speed_limit_m_s(const sim::CaseSettings& settings);
 // `overrides` are --set assignments applied to cases/hydrostatic.json (e.g. another boundary).
 HydrostaticMetrics measure_hydrostatic(const std::vector<std::string>& overrides,
                                        const std::string& plot_csv_path);
-// perturbation_seed > 0 moves every initial coordinate by a uniform random 1e-9 of the spacing.
+// perturbation_seed > 0 moves every initial coordinate by a uniform random 1e-9 of the spacing;
+// 0 starts as the current noise-ensemble member (validation/ensemble.h).
 HydrostaticMetrics measure_hydrostatic(const sim::CaseSettings& settings,
                                        const std::string& plot_csv_path,
                                        unsigned perturbation_seed = 0);

@@ -4,6 +4,7 @@
 
 #include "sim/simulation.h"
 #include "validation/case_files.h"
+#include "validation/ensemble.h"
 
 namespace gsph::validation {
 
@@ -23,7 +24,7 @@ Vec3 angular_momentum(const ParticleSet& p) {
 
 MomentumMetrics measure_momentum() {
   const sim::CaseSettings settings = load_shipped_case("momentum");
-  sim::Simulation simulation(settings);
+  sim::Simulation simulation(settings, ensemble_start(settings));
   const ParticleSet& fluid = simulation.fluid();
   const Vec3 centre = centre_of_mass_m(fluid);
   double scale = 0, angular_scale = 0;

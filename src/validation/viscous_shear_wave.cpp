@@ -10,6 +10,7 @@
 #include "io/atomic_file.h"
 #include "sim/simulation.h"
 #include "validation/case_files.h"
+#include "validation/ensemble.h"
 #include "validation/shear_mode_lattice_rate.h"
 
 namespace gsph::validation {
@@ -46,7 +47,7 @@ std::vector<ShearWaveMetrics> measure_viscous_shear_wave(const std::vector<std::
   const double k = 2 * std::numbers::pi / (hi.z() - lo.z());  // one wavelength across the height
   auto mode = [&](const Vec3& x) { return std::cos(k * (x.z() - lo.z())); };
 
-  sim::Simulation simulation(settings);
+  sim::Simulation simulation(settings, ensemble_start(settings));
   ParticleSet& fluid = simulation.fluid();
   const std::vector<Vec3> start = fluid.position_m;  // by id: ids are the initial indices
   for (std::size_t i = 0; i < fluid.size(); ++i)

@@ -1,1 +1,3 @@
 gsph_add_test(case_result_test LIBS gsph_validation)
+gsph_add_test(baseline_test LIBS gsph_validation)
+gsph_add_test(ensemble_test LIBS gsph_validation)
