@@ -30,7 +30,8 @@ std::vector<const validation::CaseEntry*> chosen_cases(const std::vector<std::st
     chosen.push_back(found);
   }
   if (chosen.empty())
-    for (const auto& c : cases) chosen.push_back(&c);
+    for (const auto& c : cases)
+      if (c.in_default_run) chosen.push_back(&c);
   return chosen;
 }
 

@@ -3,6 +3,11 @@ add_library(gsph_validation
   case_result.cpp
   ensemble.cpp
   baseline.cpp
+  refinement.cpp
+  refinement_covariance.cpp
+  refinement_dam_break.cpp
+  refinement_hydrostatic.cpp
+  refinement_viscous.cpp
   registry.cpp
   kernel_moments.cpp
   small_dam_break.cpp

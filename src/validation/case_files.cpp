@@ -1,5 +1,8 @@
 #include "validation/case_files.h"
 
+#include <iomanip>
+#include <sstream>
+
 #include "output/case_file.h"
 
 namespace gsph::validation {
@@ -11,6 +14,12 @@ std::string case_file_path(const std::string& name) {
 sim::CaseSettings load_shipped_case(const std::string& name,
                                     const std::vector<std::string>& overrides) {
   return output::load_run_case(case_file_path(name), overrides).physics;
+}
+
+std::string exact_assignment(const std::string& key, double value) {
+  std::ostringstream out;
+  out << key << '=' << std::setprecision(17) << value;
+  return out.str();
 }
 
 double kinetic_energy_j(const ParticleSet& particles) {

@@ -15,6 +15,9 @@ std::string case_file_path(const std::string& name);
 sim::CaseSettings load_shipped_case(const std::string& name,
                                     const std::vector<std::string>& overrides = {});
 
+// "key=value" with every digit of the value: a --set override of a computed radius or step.
+std::string exact_assignment(const std::string& key, double value);
+
 // `geometry` (its box, fluid blocks, particle radius, gravity, end time and output) run with the
 // physics and solver configuration of cases/<configuration>.json (fluid, time step, solver,
 // boundary model and options, guard): e.g. "default", what a user runs by default, or "paper",

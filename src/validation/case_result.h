@@ -46,6 +46,7 @@ struct CaseEntry {
   std::string name;
   std::string description;
   std::function<CaseResult(const CaseOptions&)> run;
+  bool in_default_run = true;  // false: run only when named (the refinement study, minutes each)
 };
 
 // Every registered case, in report order.

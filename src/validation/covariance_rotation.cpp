@@ -34,13 +34,13 @@ Mat3 run(CovarianceIntegrator integrator, double dt, int steps) {
   return p.covariance_m2[0];
 }
 
-double error_vs_exact_rotation(CovarianceIntegrator integrator, double dt, int steps) {
+}  // namespace
+
+double error_vs_exact_rotation(gaussian::CovarianceIntegrator integrator, double dt, int steps) {
   const Mat3 sigma = run(integrator, dt, steps);
   return max_relative_error({sigma}, {initial_covariance()},
                             exact_deformation(rotation_gradient(), steps * dt), {});
 }
-
-}  // namespace
 
 CaseResult run_covariance_rotation(const CaseOptions& options) {
   CaseResult r;

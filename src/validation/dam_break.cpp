@@ -15,7 +15,7 @@ namespace gsph::validation {
 
 namespace {
 
-constexpr double column_width_m = 0.05715;  // a = 2.25 in (Martin & Moyce 1952)
+constexpr double column_width_m = kDamBreakColumnWidth_m;
 
 // Particle layers across the quasi-2D slab. The two side walls reach two layers each (h = 4r), and
 // a slab they dominate collapses differently (measured, n = 20 / 30 particles across the column):

@@ -9,6 +9,8 @@
 
 namespace gsph::validation {
 
+constexpr double kDamBreakColumnWidth_m = 0.05715;  // a = 2.25 in (Martin & Moyce 1952)
+
 struct DamBreakSeries {
   std::vector<double> t_s, front_m, height_m;  // per step
 };

@@ -15,6 +15,20 @@ unsigned ensemble_member();
 // Sets it for the cases run after this call, on this process.
 void set_ensemble_member(unsigned member);
 
+// Runs the cases of its scope as another member, and restores the previous one.
+class ScopedEnsembleMember {
+ public:
+  explicit ScopedEnsembleMember(unsigned member) : previous_(ensemble_member()) {
+    set_ensemble_member(member);
+  }
+  ~ScopedEnsembleMember() { set_ensemble_member(previous_); }
+  ScopedEnsembleMember(const ScopedEnsembleMember&) = delete;
+  ScopedEnsembleMember& operator=(const ScopedEnsembleMember&) = delete;
+
+ private:
+  unsigned previous_;
+};
+
 // Moves each coordinate by a uniform random value in [-1e-9, 1e-9] spacing, seeded by the member;
 // member 0 leaves the positions as they are.
 void perturb_for_ensemble(std::vector<Vec3>& positions_m, double spacing_m, unsigned member);

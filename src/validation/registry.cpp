@@ -12,6 +12,7 @@
 #include "validation/hydrostatic.h"
 #include "validation/kernel_moments.h"
 #include "validation/momentum.h"
+#include "validation/refinement_cases.h"
 #include "validation/viscous_shear_wave.h"
 
 namespace gsph::validation {
@@ -59,6 +60,14 @@ const std::vector<CaseEntry>& all_cases() {
        run_covariance_stretch},
       {"covariance_dynamic", "det Sigma / det Sigma0 after a small dam break, three integrators",
        run_covariance_dynamic},
+      {"refinement_hydrostatic", "hydrostatic pressure error at 8-14 particles across: its order",
+       run_refinement_hydrostatic, false},
+      {"refinement_dam_break", "dam-break front and height errors at 15-30 across: their orders",
+       run_refinement_dam_break, false},
+      {"refinement_viscous", "shear-wave rate at 14-28 particles per wavelength: its order",
+       run_refinement_viscous, false},
+      {"refinement_covariance", "covariance integrators under time-step refinement: their orders",
+       run_refinement_covariance, false},
   };
   return cases;
 }

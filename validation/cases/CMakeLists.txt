@@ -1,3 +1,4 @@
 gsph_add_test(case_result_test LIBS gsph_validation)
 gsph_add_test(baseline_test LIBS gsph_validation)
 gsph_add_test(ensemble_test LIBS gsph_validation)
+gsph_add_test(refinement_test LIBS gsph_validation)

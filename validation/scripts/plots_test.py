@@ -2,7 +2,8 @@
 """Pins the figure scripts of scripts/plots/ on synthetic report files with known content: each
 writes a PNG that is larger than a thumbnail and not blank, the tables carry the input's values,
 the fitted convergence orders and the replayed frame times are the exact ones, and a partial report
-directory is plotted without failing.
+directory is plotted without failing; scripts/compare.sh refuses a bad command line before it
+builds anything.
 Usage: plots_test.py SCRIPTS_DIR  (the repository's scripts/)"""
 import csv
 import json
@@ -199,6 +200,36 @@ class Plots(unittest.TestCase):
         stdout = run_script("validation_plots.py", self.dir, out)
         self.assertEqual(sorted(os.listdir(out)), ["hydrostatic_pressure.png"])
         self.assertEqual(stdout.count("skipped"), 4, stdout)
+
+    def test_compare_plots_overlay_both_revisions_and_skip_absent_cases(self):
+        for label, shift in (("base", 0.0), ("now", 0.1)):
+            write(os.path.join(self.dir, label, "dam_break_n20_front.csv"),
+                  "T,Z\n0,1\n1,%g\n2,%g\n" % (1.5 + shift, 2.5 + shift))
+        out = os.path.join(self.dir, "out")
+        run_script("compare_plots.py", os.path.join(self.dir, "base"), os.path.join(self.dir, "now"),
+                   "--out-dir", out)
+        self.assertEqual(sorted(os.listdir(out)), ["dam_break_front.png"])
+        self.assert_picture(os.path.join(out, "dam_break_front.png"))
+
+    def test_refinement_plot_per_case_with_the_orders_of_its_checks(self):
+        write(os.path.join(self.dir, "refinement_x_err.csv"), "dt_s,err\n0.02,4e-4\n0.01,1e-4\n0.005,2.5e-5\n")
+        write(os.path.join(self.dir, "other_case.csv"), "a,b\n1,2\n")  # not a refinement file
+        metrics = os.path.join(self.dir, "metrics.jsonl")
+        write(metrics, json.dumps({"case": "refinement_x", "passed": True, "metrics": [
+            {"name": "err.fitted_order", "value": 2.0, "comparison": "near", "target": 2.0,
+             "limit": 0.05, "passed": True, "source": "s"}]}) + "\n")
+        out = os.path.join(self.dir, "out")
+        stdout = run_script("refinement_plots.py", self.dir, metrics, out)
+        self.assertEqual(sorted(os.listdir(out)), ["refinement_x.png"])
+        self.assert_picture(os.path.join(out, "refinement_x.png"))
+        self.assertIn("refinement_x.png", stdout)
+
+    def test_compare_script_refuses_a_bad_revision_before_building(self):
+        script = os.path.join(SCRIPTS, "compare.sh")
+        for args in ([], ["no-such-revision-xyz"], ["HEAD", "-x"]):
+            result = subprocess.run(["bash", script] + args, capture_output=True, text=True)
+            self.assertEqual(result.returncode, 2, (args, result.stdout, result.stderr))
+            self.assertNotIn("building", result.stdout + result.stderr)
 
 
 if __name__ == "__main__":
