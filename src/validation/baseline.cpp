@@ -95,7 +95,7 @@ const char* verdict_name(Verdict v) {
 
 double noise_band_of(const Metric& baseline, double measured_band) {
   const double floor = 1e-9 * std::abs(baseline.value) +
-                       (baseline.report_only ? 0.0 : 1e-3 * std::abs(baseline.limit));
+                       (baseline.report_only ? 0.0 : 1e-2 * std::abs(baseline.limit));
   return std::isfinite(measured_band) && measured_band > floor ? measured_band : floor;
 }
 

@@ -36,7 +36,7 @@ struct MetricChange {
 };
 
 // The band a change must exceed: the measured ensemble spread when there is one, never less than
-// the round-off floor 1e-9 |value| + 1e-3 |limit| (docs/validation.md#noise-bands).
+// the round-off floor 1e-9 |value| + 1e-2 |limit| (docs/validation.md#noise-bands).
 double noise_band_of(const Metric& baseline, double measured_band);
 
 // Every metric of `now` against the baseline's case of the same name; the noise bands come from

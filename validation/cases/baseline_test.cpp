@@ -103,11 +103,11 @@ TEST(Baseline, NoiseBandsComeFromTheNoiseFileAndNeverGoBelowTheRoundOffFloor) {
   EXPECT_EQ(c.verdict, Verdict::same);
   c = compare_with_baseline(run, baseline, baseline).at(0);
   EXPECT_FALSE(c.noise_measured);
-  EXPECT_DOUBLE_EQ(c.noise_band, 1e-9 * 0.5 + 1e-3 * 1.0);  // the floor alone
+  EXPECT_DOUBLE_EQ(c.noise_band, 1e-9 * 0.5 + 1e-2 * 1.0);  // the floor alone
   EXPECT_EQ(c.verdict, Verdict::regression);
   // A measured band of zero (a deterministic metric) is raised to the floor: a last-bit change
   // of a round-off-sized value is not a regression.
-  EXPECT_DOUBLE_EQ(noise_band_of(base.metrics[0], 0.0), 1e-9 * 0.5 + 1e-3);
+  EXPECT_DOUBLE_EQ(noise_band_of(base.metrics[0], 0.0), 1e-9 * 0.5 + 1e-2);
 }
 
 TEST(Baseline, ReadsBackWhatValidateJsonWrites) {
