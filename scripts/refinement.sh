@@ -3,7 +3,7 @@
 # refinement_* validation cases: hydrostatic pressure, dam-break front and height, shear-wave
 # rate, covariance integrators), each error at three or four resolutions with its fitted order,
 # the order theory expects and the check of one against the other, and a log-log plot per case
-# (docs/validation.md#refinement). About 25 minutes on 2 cores. Exit status: the cases'.
+# (docs/validation.md#refinement). 22 minutes on 2 busy cores. Exit status: the cases'.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
