@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "io/atomic_file.h"
+#include "validation/ensemble.h"
 
 namespace gsph::validation {
 
@@ -29,6 +30,12 @@ double order_change_bound(const std::vector<RefinementPoint>& points, const std:
   for (std::size_t m = 0; m < points.size(); ++m)
     bound += std::abs(std::log(points[m].resolution) - mean_x) / sxx * eps.at(m);
   return bound;
+}
+
+double relative_noise_band(const std::vector<double>& values) {
+  double mean = 0;
+  for (double e : values) mean += e / values.size();
+  return noise_band_from_members(values) / mean;
 }
 
 void add_refinement(CaseResult& result, const RefinementStudy& study, const std::string& report_dir) {

@@ -22,6 +22,10 @@ double fitted_order(const std::vector<RefinementPoint>& points);
 // least-squares slope is sum w_m ln(error_m) with w_m = (x_m - mean x) / sum (x - mean x)^2.
 double order_change_bound(const std::vector<RefinementPoint>& points, const std::vector<double>& eps);
 
+// A measured spread as a relative band on every ln(error): the noise band of the values
+// (ensemble.h: 3 sample standard deviations) over their mean.
+double relative_noise_band(const std::vector<double>& values);
+
 struct RefinementStudy {
   std::string quantity;     // metric prefix, e.g. "pressure_l2_error_percent"
   std::string resolution_name;  // e.g. "particle_radius_m"

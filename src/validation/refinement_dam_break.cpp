@@ -33,9 +33,7 @@ CaseResult run_refinement_dam_break(const CaseOptions& options) {
   }
   auto finish = [&](RefinementStudy& study, const std::vector<double>& spread_sample,
                     const std::string& quantity) {
-    double mean = 0;
-    for (double e : spread_sample) mean += e / spread_sample.size();
-    const double relative_band = noise_band_from_members(spread_sample) / mean;
+    const double relative_band = relative_noise_band(spread_sample);
     study.quantity = quantity;
     study.resolution_name = "particle_radius_m";
     study.expected_order = 0;

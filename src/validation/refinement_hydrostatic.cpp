@@ -35,9 +35,7 @@ CaseResult run_refinement_hydrostatic(const CaseOptions& options) {
         at_case_resolution.push_back(measure_hydrostatic(settings, "", seed).pressure_l2_error_percent);
     }
   }
-  double mean = 0;
-  for (double e : at_case_resolution) mean += e / at_case_resolution.size();
-  const double relative_band = noise_band_from_members(at_case_resolution) / mean;
+  const double relative_band = relative_noise_band(at_case_resolution);
   study.quantity = "pressure_l2_error_percent";
   study.resolution_name = "particle_radius_m";
   study.expected_order = 0;

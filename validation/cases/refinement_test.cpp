@@ -36,6 +36,10 @@ TEST(Refinement, ChangeBoundIsReachedByTheWorstPerturbation) {
   EXPECT_GT(bound, 0);
 }
 
+TEST(Refinement, RelativeNoiseBandIsTheBandOverTheMean) {
+  EXPECT_DOUBLE_EQ(relative_noise_band({1, 2, 3}), 3.0 / 2.0);  // s = 1, mean 2
+}
+
 TEST(Refinement, RowsAreOnePerResolutionAndACheckOfTheOrder) {
   CaseResult r;
   r.name = "c";
