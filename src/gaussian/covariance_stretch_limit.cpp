@@ -15,6 +15,17 @@ namespace {
 // the largest eigenvalue for these well-conditioned matrices), so that where the bound says
 // "within" the solvers' eigenvalues say so too.
 constexpr double kBoundMargin = 1e-9;
+// A Gaussian before the step beyond the absolute bounds by less than this (relative) counts as
+// within them: its caps are then the bounds themselves, decided without an iterative eigen-solve
+// (a Gaussian held at the caps sits on them up to round-off, and its caps crept up by round-off).
+constexpr double kCapTolerance = 1e-6;
+// A nearly repeated pair of eigenvalues is clamped in closed form only when both are beyond the
+// same bound by this (relative to lambda_max), far above their closed-form error of ~1e-8.
+constexpr double kPairMargin = 1e-6;
+// The closed-form eigen-decomposition is used only where the eigenvalues are this far apart
+// (relative to the largest): its eigenvectors then carry about 4e-13 of error at most, and the
+// clamped Sigma well under 1e-13 (validation/gaussian/covariance_stretch_limit_test.cpp).
+constexpr double kSeparation = 0.05;
 
 struct Principal {
   double largest_variance = 0;
@@ -30,43 +41,160 @@ Principal principal_of(const Mat3& sigma) {
   return p;
 }
 
+// Sylvester's criterion on a symmetric matrix: positive definite iff its leading minors are.
+bool positive_definite(const Mat3& m) {
+  return m(0, 0) > 0 && m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1) > 0 && m.determinant() > 0;
+}
+
+// lambda_max <= q + 2p, q = tr / 3, p^2 = |Sigma - q I|_F^2 / 6 (Smith 1961); equality when the two
+// smaller eigenvalues coincide.
+double smith_upper_bound(const Mat3& sigma) {
+  const double q = sigma.trace() / 3;
+  return q + 2 * std::sqrt((sigma - q * Mat3::Identity()).squaredNorm() / 6);
+}
+
+// The eigenvalues by Smith's (1961) closed form q + 2p cos(phi + 2 pi k / 3),
+// phi = acos(det(B) / 2) / 3, B = (Sigma - q I) / p. acos is ill-conditioned where two eigenvalues
+// nearly coincide: those two then carry up to about sqrt(eps) p of error, while one apart from
+// the others by kSeparation of the largest has O(eps p / kSeparation), and its eigenvector
+// O(eps / kSeparation^2).
+struct ClosedFormEigenvalues {
+  Vec3 lambda = Vec3::Zero();  // ascending
+  bool low_apart = false;      // lambda_1 - lambda_0 >= kSeparation lambda_2
+  bool high_apart = false;     // lambda_2 - lambda_1 >= kSeparation lambda_2
+};
+ClosedFormEigenvalues closed_form_eigenvalues(const Mat3& sigma) {
+  ClosedFormEigenvalues out;
+  const double q = sigma.trace() / 3;
+  const Mat3 shifted = sigma - q * Mat3::Identity();
+  const double p = std::sqrt(shifted.squaredNorm() / 6);
+  if (!(p > 0)) return out;
+  const double half_det = 0.5 * (shifted / p).determinant();
+  const double phi = std::acos(std::clamp(half_det, -1.0, 1.0)) / 3;
+  out.lambda[2] = q + 2 * p * std::cos(phi);
+  out.lambda[0] = q + 2 * p * std::cos(phi + 2.0943951023931957);  // + 2 pi / 3
+  out.lambda[1] = 3 * q - out.lambda[0] - out.lambda[2];
+  const double gap = kSeparation * out.lambda[2];
+  out.low_apart = out.lambda[1] - out.lambda[0] >= gap;
+  out.high_apart = out.lambda[2] - out.lambda[1] >= gap;
+  return out;
+}
+
+// v v^T of the unit eigenvector v of a simple eigenvalue of symmetric Sigma: the rows of
+// Sigma - lambda I span the plane normal to v, so v is their largest cross product, normalised.
+Mat3 simple_projector(const Mat3& sigma, double lambda) {
+  const Mat3 m = sigma - lambda * Mat3::Identity();
+  const Vec3 c01 = m.row(0).transpose().cross(m.row(1).transpose());
+  const Vec3 c02 = m.row(0).transpose().cross(m.row(2).transpose());
+  const Vec3 c12 = m.row(1).transpose().cross(m.row(2).transpose());
+  const double n01 = c01.squaredNorm(), n02 = c02.squaredNorm(), n12 = c12.squaredNorm();
+  const Vec3& best = n01 >= n02 ? (n01 >= n12 ? c01 : c12) : (n02 >= n12 ? c02 : c12);
+  return (best * best.transpose()) / std::max({n01, n02, n12});
+}
+
 }  // namespace
 
 bool certainly_within_absolute_bounds(const Mat3& sigma, double largest_variance_m2,
                                       double max_variance_ratio) {
+  // Written out for a symmetric Sigma: this runs for every Gaussian every step.
+  const double s00 = sigma(0, 0), s11 = sigma(1, 1), s22 = sigma(2, 2);
+  const double s01 = sigma(0, 1), s02 = sigma(0, 2), s12 = sigma(1, 2);
   // Sylvester's criterion: positive definite iff the leading principal minors are positive.
-  const double minor2 = sigma(0, 0) * sigma(1, 1) - sigma(0, 1) * sigma(0, 1);
-  const double det = sigma.determinant();
-  if (!(sigma(0, 0) > 0 && minor2 > 0 && det > 0)) return false;
+  const double minor01 = s00 * s11 - s01 * s01;
+  const double minor02 = s00 * s22 - s02 * s02;
+  const double minor12 = s11 * s22 - s12 * s12;
+  const double det = s00 * minor12 - s01 * (s01 * s22 - s12 * s02) + s02 * (s01 * s12 - s11 * s02);
+  if (!(s00 > 0 && minor01 > 0 && det > 0)) return false;
   // Eigenvalues are q + 2p cos(theta + 2 pi k / 3) with q = tr / 3, p^2 = |Sigma - q I|_F^2 / 6
   // (Smith 1961), so lambda_max <= q + 2p; lambda_min = det / (lambda_mid lambda_max) >= det / c2
   // with c2 the sum of the principal 2x2 minors (each term of c2 is positive).
-  const double q = sigma.trace() / 3;
-  const double p = std::sqrt((sigma - q * Mat3::Identity()).squaredNorm() / 6);
+  const double q = (s00 + s11 + s22) * (1.0 / 3);  // products: divisions were its largest cost
+  const double off = s01 * s01 + s02 * s02 + s12 * s12;
+  const double p = std::sqrt(((s00 - q) * (s00 - q) + (s11 - q) * (s11 - q) + (s22 - q) * (s22 - q) +
+                              2 * off) * (1.0 / 6));
   const double largest_bound = (q + 2 * p) * (1 + kBoundMargin);
-  const double c2 = minor2 + sigma(0, 0) * sigma(2, 2) - sigma(0, 2) * sigma(0, 2) +
-                    sigma(1, 1) * sigma(2, 2) - sigma(1, 2) * sigma(1, 2);
-  const double smallest_bound = std::max(q - 2 * p, det / c2) * (1 - kBoundMargin);
-  return largest_bound <= largest_variance_m2 && smallest_bound * max_variance_ratio >= largest_bound;
+  if (!(largest_bound <= largest_variance_m2)) return false;
+  // smallest_bound = max(q - 2p, det / c2), compared without the division (c2 > 0).
+  const double c2 = minor01 + minor02 + minor12;
+  const double scale = (1 - kBoundMargin) * max_variance_ratio;
+  return (q - 2 * p) * scale >= largest_bound || det * scale >= largest_bound * c2;
 }
 
-bool limit_stretch(Mat3& sigma, const Mat3& before, double axis_limit_m,
-                   const CovarianceStretchLimit& limit) {
-  const double limit2 = limit.max_anisotropy * limit.max_anisotropy;
-  const double axis2 = axis_limit_m * axis_limit_m;
-  if (certainly_within_absolute_bounds(sigma, axis2, limit2)) return false;
+StretchCaps stretch_caps(const Mat3& before, double axis2_m2, double max_anisotropy) {
+  const double ratio = max_anisotropy * max_anisotropy;
+  // lambda_max(before) <= bound iff bound I - before is positive definite; then lambda_min >=
+  // u / ratio, u an upper bound of lambda_max, proves the anisotropy. The anisotropy's tolerance
+  // is the larger, so that a Gaussian held at both caps passes by 3e-6, not by round-off.
+  const double largest_bound = axis2_m2 * (1 + kCapTolerance);
+  if (positive_definite(largest_bound * Mat3::Identity() - before)) {
+    const double upper = std::min(largest_bound, smith_upper_bound(before));
+    if (positive_definite(before - (upper / (ratio * (1 + 4 * kCapTolerance))) * Mat3::Identity()))
+      return {axis2_m2, max_anisotropy};
+  }
+  // Otherwise from the closed-form eigenvalues (within about 1e-8 of the true ones, far below the
+  // tolerance), where they are apart also as caps; the iterative solver where not.
+  const ClosedFormEigenvalues e = closed_form_eigenvalues(before);
+  const bool within = e.lambda[2] <= largest_bound && e.lambda[2] <= e.lambda[0] * ratio * (1 + kCapTolerance);
+  if (within) return {axis2_m2, max_anisotropy};
+  Principal old;
+  if (e.low_apart && e.high_apart) {
+    old.largest_variance = e.lambda[2];
+    old.anisotropy = e.lambda[0] > 0 ? std::sqrt(e.lambda[2] / e.lambda[0]) : 1e300;
+  } else {
+    old = principal_of(before);
+  }
+  return {std::max(axis2_m2, old.largest_variance), std::max(max_anisotropy, old.anisotropy)};
+}
+
+bool limit_stretch_closed_form(Mat3& sigma, const StretchCaps& caps, bool& changed) {
+  const ClosedFormEigenvalues e = closed_form_eigenvalues(sigma);
+  const double k2 = caps.anisotropy * caps.anisotropy;
+  changed = false;
+  if (e.low_apart && e.high_apart) {
+    // Sigma + sum_k (clamped_k - lambda_k) v_k v_k^T over the eigenvalues the clamp moves.
+    const double largest = std::min(e.lambda[2], caps.largest_variance_m2);
+    const double floor = largest / k2;
+    Mat3 bounded = sigma;
+    for (int k = 0; k < 3; ++k) {
+      const double target = std::clamp(e.lambda[k], floor, largest);
+      if (target == e.lambda[k]) continue;
+      bounded += (target - e.lambda[k]) * simple_projector(sigma, e.lambda[k]);
+      changed = true;
+    }
+    if (changed) sigma = 0.5 * (bounded + bounded.transpose());
+    return true;
+  }
+  // A nearly repeated pair is handled only where both go to the same bound by a margin far above
+  // their error: the result is then t_s P_s + t_pair (I - P_s), P_s of the separated eigenvalue.
+  const double margin = kPairMargin * e.lambda[2];
+  if (e.low_apart && e.lambda[1] - caps.largest_variance_m2 > margin) {  // both top ones at the cap
+    const double largest = caps.largest_variance_m2;
+    const double bottom = std::clamp(e.lambda[0], largest / k2, largest);
+    const Mat3 p0 = simple_projector(sigma, e.lambda[0]);
+    sigma = bottom * p0 + largest * (Mat3::Identity() - p0);
+  } else if (e.high_apart) {  // both thin ones at the floor
+    const double largest = std::min(e.lambda[2], caps.largest_variance_m2);
+    const double floor = largest / k2;
+    if (!(floor - e.lambda[1] > margin)) return false;
+    const Mat3 p2 = simple_projector(sigma, e.lambda[2]);
+    sigma = largest * p2 + floor * (Mat3::Identity() - p2);
+  } else {
+    return false;
+  }
+  sigma = 0.5 * (sigma + sigma.transpose());
+  changed = true;
+  return true;
+}
+
+bool limit_stretch_by_eigen_solver(Mat3& sigma, const StretchCaps& caps) {
   // The iterative QR solver, not the closed form (computeDirect): the limit makes repeated
   // eigenvalues (both thin axes clamped alike), where the closed form's eigenvalues lose digits
   // (measured on the default case: Sigma 50x further from the previous code's).
   const Eigen::SelfAdjointEigenSolver<Mat3> eigen(sigma);
   Vec3 lambda = eigen.eigenvalues();  // ascending
-  if (lambda[2] <= axis2 && lambda[0] * limit2 >= lambda[2]) return false;
-  const Principal old = principal_of(before);  // only beyond the absolute bounds
-  const double largest_cap = std::max(axis2, old.largest_variance);
-  const double anisotropy_cap = std::max(limit.max_anisotropy, old.anisotropy);
-  const bool too_long = lambda[2] > largest_cap;
-  if (too_long) lambda[2] = largest_cap;
-  const double smallest_allowed = lambda[2] / (anisotropy_cap * anisotropy_cap);
+  const bool too_long = lambda[2] > caps.largest_variance_m2;
+  if (too_long) lambda[2] = caps.largest_variance_m2;
+  const double smallest_allowed = lambda[2] / (caps.anisotropy * caps.anisotropy);
   const bool too_thin = lambda[0] < smallest_allowed || lambda[1] < smallest_allowed;
   if (!too_long && !too_thin) return false;
   for (int k = 0; k < 3; ++k) lambda[k] = std::clamp(lambda[k], smallest_allowed, lambda[2]);
@@ -74,6 +202,17 @@ bool limit_stretch(Mat3& sigma, const Mat3& before, double axis_limit_m,
   const Mat3 bounded = axes * lambda.asDiagonal() * axes.transpose();
   sigma = 0.5 * (bounded + bounded.transpose());
   return true;
+}
+
+bool limit_stretch(Mat3& sigma, const Mat3& before, double axis_limit_m,
+                   const CovarianceStretchLimit& limit) {
+  const double limit2 = limit.max_anisotropy * limit.max_anisotropy;
+  const double axis2 = axis_limit_m * axis_limit_m;
+  if (certainly_within_absolute_bounds(sigma, axis2, limit2)) return false;
+  const StretchCaps caps = stretch_caps(before, axis2, limit.max_anisotropy);
+  bool changed = false;
+  if (limit_stretch_closed_form(sigma, caps, changed)) return changed;
+  return limit_stretch_by_eigen_solver(sigma, caps);
 }
 
 std::size_t limit_covariance_stretch(ParticleSet& particles, const std::vector<Mat3>& before,

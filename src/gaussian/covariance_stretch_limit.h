@@ -31,6 +31,25 @@ void visit_fields(V& v, CovarianceStretchLimit& s) {
            "largest ratio of principal std-devs");
 }
 
+// The caps of one Gaussian for this step: max(bound, its value before the step) for the largest
+// variance and the anisotropy. A Gaussian within the bounds up to 1e-6 relative in its largest
+// variance and its squared anisotropy (definiteness tests, else closed-form eigenvalues)
+// gets the bounds themselves.
+struct StretchCaps {
+  double largest_variance_m2;
+  double anisotropy;  // sqrt(largest / smallest variance)
+};
+StretchCaps stretch_caps(const Mat3& before, double axis2_m2, double max_anisotropy);
+
+// The limit by the closed-form eigen-decomposition (no iteration), where Sigma's eigenvalues are
+// apart by at least 5 % of the largest, or where two nearly repeated ones both go to the same
+// bound by a clear margin; returns false (Sigma untouched) elsewhere. `changed`: whether it
+// changed Sigma.
+bool limit_stretch_closed_form(Mat3& sigma, const StretchCaps& caps, bool& changed);
+
+// The limit by the iterative eigen-decomposition: every case. Returns whether it changed Sigma.
+bool limit_stretch_by_eigen_solver(Mat3& sigma, const StretchCaps& caps);
+
 // Bounds one Sigma = V diag(lambda) V^T after an update against its value before the step, as
 // limit_covariance_stretch below (axis_limit_m = max_axis_over_support_radius * h); returns
 // whether it changed Sigma. A cheap bound on the eigenvalues skips the eigen-decomposition where

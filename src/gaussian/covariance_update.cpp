@@ -1,10 +1,12 @@
 #include "gaussian/covariance_update.h"
 
+#include <cmath>
 #include <limits>
 
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/errors.h"
+#include "gaussian/small_matrix.h"
 
 namespace gsph::gaussian {
 
@@ -12,12 +14,30 @@ namespace {
 
 // (m^-1 rhs) by the closed-form 3x3 inverse unless the reciprocal condition number
 // 1 / (|m|_1 |m^-1|_1) is below the threshold (NaN and inf of a zero determinant count as below).
-std::optional<Mat3> solve_unless_singular(const Mat3& m, const Mat3& rhs, double singular_rcond) {
-  const Mat3 inverse = m.inverse();  // cofactors over the determinant
-  const double rcond = 1.0 / (m.cwiseAbs().colwise().sum().maxCoeff() *
-                              inverse.cwiseAbs().colwise().sum().maxCoeff());
-  if (!(rcond >= singular_rcond)) return std::nullopt;
-  return Mat3(inverse * rhs);
+// rhs null stands for the identity.
+// Inlined into the per-Gaussian loop: returned through memory, the matrix cost a store-forward stall.
+[[gnu::always_inline]] inline std::optional<Mat3> solve_unless_singular(const Mat3& m,
+                                                                         const Mat3* rhs,
+                                                                         double singular_rcond) {
+  const Mat3 inverse = inverse_by_cofactors(m);
+  // rcond >= threshold, without a second division; false for NaN.
+  if (!(singular_rcond * (one_norm(m) * one_norm(inverse)) <= 1.0)) return std::nullopt;
+  if (rhs == nullptr) return inverse;
+  return Mat3(inverse * *rhs);
+}
+
+// Paper, "Covariance update": Sigma' = (I - dt grad v)^-1 Sigma (I - dt grad v^T)^-1.
+[[gnu::always_inline]] inline std::optional<Mat3> implicit_euler_step(const Mat3& l, double dt_s,
+                                                                      double singular_rcond) {
+  return solve_unless_singular(Mat3::Identity() - dt_s * l, nullptr, singular_rcond);
+}
+
+// The paper's integrator inlined into the per-Gaussian loop, the others through the call.
+[[gnu::always_inline]] inline std::optional<Mat3> step_matrix(const Mat3& l, double dt_s, CovarianceIntegrator integrator,
+                                double singular_rcond) {
+  if (integrator == CovarianceIntegrator::implicit_euler)
+    return implicit_euler_step(l, dt_s, singular_rcond);
+  return covariance_step_matrix(l, dt_s, integrator, singular_rcond);
 }
 
 }  // namespace
@@ -28,14 +48,16 @@ std::optional<Mat3> covariance_step_matrix(const Mat3& velocity_gradient_1_s, do
   const Mat3 identity = Mat3::Identity();
   switch (integrator) {
     case CovarianceIntegrator::implicit_euler:
-      // Paper, "Covariance update": Sigma' = (I - dt grad v)^-1 Sigma (I - dt grad v^T)^-1.
-      return solve_unless_singular(identity - dt_l, identity, singular_rcond);
+      return implicit_euler_step(velocity_gradient_1_s, dt_s, singular_rcond);
     case CovarianceIntegrator::exponential:
       // dF/dt = L F with L constant over the step: F(dt) = exp(dt L) F(0).
       return Mat3(dt_l.exp());
     case CovarianceIntegrator::cayley:
       // Implicit midpoint for dF/dt = L F: (I - dt L/2) F' = (I + dt L/2) F.
-      return solve_unless_singular(identity - 0.5 * dt_l, identity + 0.5 * dt_l, singular_rcond);
+    {
+      const Mat3 rhs = identity + 0.5 * dt_l;
+      return solve_unless_singular(identity - 0.5 * dt_l, &rhs, singular_rcond);
+    }
   }
   return std::nullopt;
 }
@@ -55,15 +77,12 @@ CovarianceUpdateReport update_covariances_with_gradients(ParticleSet& particles,
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const std::optional<Mat3> a =
-        covariance_step_matrix(gradients_1_s[i], dt_s, settings.integrator, settings.singular_rcond);
+        step_matrix(gradients_1_s[i], dt_s, settings.integrator, settings.singular_rcond);
     if (!a) {
       singular[i] = 1;
       continue;
     }
-    // A Sigma A^T is symmetric positive definite for SPD Sigma and non-singular A; symmetrise
-    // so that round-off never makes the stored matrix asymmetric.
-    const Mat3 updated = *a * particles.covariance_m2[i] * a->transpose();
-    particles.covariance_m2[i] = 0.5 * (updated + updated.transpose());
+    particles.covariance_m2[i] = symmetric_congruence(*a, particles.covariance_m2[i]);
     if (track) particles.deformation[i] = *a * particles.deformation[i];
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -109,20 +128,20 @@ CovarianceUpdateReport advance_covariances(ParticleSet& particles,
   particle_volumes(particles, volumes_m3);
   std::size_t updated = 0, fallbacks = 0, singular = 0, limited = 0;
   Index first_singular = std::numeric_limits<Index>::max();
-  double max_norm = 0;
+  double max_squared_norm = 0;  // one square root at the end: max sqrt = sqrt max
   // Counts, min and max are exact in any order: the report is the same for any thread count.
 #pragma omp parallel for schedule(static) \
     reduction(+ : updated, fallbacks, singular, limited) reduction(min : first_singular) \
-    reduction(max : max_norm)
+    reduction(max : max_squared_norm)
   for (std::size_t k = 0; k < n; ++k) {
     const Index i = static_cast<Index>(k);
     const GradientAndMoment sums = gradient_and_moment_from_pairs(
         particles, volumes_m3, fluid_neighbors, fluid_grad_w, i, corrected);
     const ParticleVelocityGradient l = velocity_gradient_of(sums, settings.gradient);
     if (l.fell_back) ++fallbacks;
-    max_norm = std::max(max_norm, l.gradient_1_s.norm());
+    max_squared_norm = std::max(max_squared_norm, l.gradient_1_s.squaredNorm());
     const std::optional<Mat3> a =
-        covariance_step_matrix(l.gradient_1_s, dt_s, settings.integrator, settings.singular_rcond);
+        step_matrix(l.gradient_1_s, dt_s, settings.integrator, settings.singular_rcond);
     if (!a) {
       ++singular;
       first_singular = std::min(first_singular, i);
@@ -131,8 +150,7 @@ CovarianceUpdateReport advance_covariances(ParticleSet& particles,
     ++updated;
     Mat3& sigma = particles.covariance_m2[k];
     const Mat3 before = sigma;
-    const Mat3 advanced = *a * before * a->transpose();
-    sigma = 0.5 * (advanced + advanced.transpose());
+    sigma = symmetric_congruence(*a, before);
     if (limit.enabled && limit_stretch(sigma, before, axis_limit_m, limit)) ++limited;
     if (track) particles.deformation[k] = *a * particles.deformation[k];
   }
@@ -141,7 +159,7 @@ CovarianceUpdateReport advance_covariances(ParticleSet& particles,
   report.correction_fallbacks = fallbacks;
   report.singular = singular;
   if (singular > 0) report.first_singular_particle = first_singular;
-  report.max_gradient_norm_1_s = max_norm;
+  report.max_gradient_norm_1_s = std::sqrt(max_squared_norm);
   report.stretch_limited = limited;
   return report;
 }
