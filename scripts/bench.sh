@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Times whole runs of the performance scenes (cases/bench/*.json, the reference implementation's
 # dam break) and writes results/performance.md beside the reference figures of that scene.
-# Usage: scripts/bench.sh [CASE.json...] [--end-time T] [--repeat N] [--set key=value]... [--no-build]
+# Usage: scripts/bench.sh [CASE.json[@SPEC]...] [--end-time T] [--repeat N] [--set key=value]... [--no-build]
 #        scripts/bench.sh --report-only RECORDS.jsonl [--end-time T] [--set key=value]...
-#   CASE     default: cases/bench/dam_break_{7k,59k,118k}.json; CASE.json@T sets that case's T
+#   CASE     default: cases/bench/dam_break_{7k,59k,118k}.json
+#   SPEC     comma-separated, per case: T (simulated seconds), covariance (run it with the
+#            Gaussian covariance update on: the paper's whole pipeline), threads=N (OMP_NUM_THREADS),
+#            repeat=N; e.g. cases/bench/dam_break_59k.json@covariance,threads=1
 #   T        simulated seconds per run (default: the case's end time, 1 s)
 #   N        runs per case (default 3); min and median are reported
 #   --set    passed on to every `gsph run` (e.g. covariance.enabled=false) and noted in the report
@@ -30,7 +33,7 @@ while [ $# -gt 0 ]; do
     --set) overrides+=(--set "$2"); shift 2 ;;
     --no-build) build=0; shift ;;
     --report-only) report_only="$2"; build=0; shift 2 ;;
-    -h|--help) sed -n 2,8p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
     -*) echo "bench.sh: unknown option $1" >&2; exit 2 ;;
     *) cases+=("$1"); shift ;;
   esac
@@ -38,6 +41,35 @@ done
 [ ${#cases[@]} -eq 0 ] && cases=(cases/bench/dam_break_7k.json cases/bench/dam_break_59k.json
                                   cases/bench/dam_break_118k.json)
 [[ "$repeat" =~ ^[1-9][0-9]*$ ]] || { echo "bench.sh: --repeat expects a positive integer, got $repeat" >&2; exit 2; }
+
+# Sets case_file, case_end_time, case_repeat, case_sets, threads and suffix from CASE.json[@SPEC];
+# exits 2 on a bad one.
+parse_case() {
+  case_file="${1%@*}"
+  local spec=""
+  [ "$case_file" != "$1" ] && spec="${1##*@}"
+  [ -f "$case_file" ] || { echo "bench.sh: no case file $case_file" >&2; exit 2; }
+  case_end_time="$end_time"
+  case_repeat="$repeat"
+  case_sets=()
+  threads=""
+  suffix=""
+  local items item
+  IFS=',' read -ra items <<< "$spec"
+  for item in "${items[@]}"; do
+    case "$item" in
+      covariance) case_sets+=(--set covariance.enabled=true); suffix+="+covariance" ;;
+      threads=*) threads="${item#threads=}"; suffix+="+${threads}thread" ;;
+      repeat=*) case_repeat="${item#repeat=}" ;;
+      *) case_end_time="$item" ;;
+    esac
+  done
+  [[ "$case_repeat" =~ ^[1-9][0-9]*$ ]] || { echo "bench.sh: $1: repeat expects a positive integer" >&2; exit 2; }
+  [[ -z "$threads" || "$threads" =~ ^[1-9][0-9]*$ ]] || { echo "bench.sh: $1: threads expects a positive integer" >&2; exit 2; }
+  [[ -z "$case_end_time" || "$case_end_time" =~ ^[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$ ]] ||
+    { echo "bench.sh: $1: unknown item in the spec (T, covariance, threads=N, repeat=N)" >&2; exit 2; }
+}
+for case_arg in "${cases[@]}"; do parse_case "$case_arg"; done  # every spec checked before any run
 
 report="${GSPH_BENCH_REPORT:-results/performance.md}"
 runs_root=runs/bench
@@ -62,25 +94,24 @@ else
   : > "$records"
 fi
 for case_arg in "${cases[@]}"; do
-  case_file="${case_arg%@*}"
-  case_end_time="$end_time"
-  [ "$case_file" != "$case_arg" ] && case_end_time="${case_arg##*@}"
-  [ -f "$case_file" ] || { echo "bench.sh: no case file $case_file" >&2; exit 2; }
-  name=$(basename "$case_file" .json)
-  for k in $(seq 1 "$repeat"); do
+  parse_case "$case_arg"
+  name="$(basename "$case_file" .json)$suffix"
+  for k in $(seq 1 "$case_repeat"); do
     dir="$runs_root/$name/run_$k"
     rm -rf "$dir"
     mkdir -p "$(dirname "$dir")"
     load=$(uptime | sed 's/.*load average: //')
-    set_args=("${overrides[@]}")
+    set_args=("${overrides[@]}" "${case_sets[@]}")
     [ -n "$case_end_time" ] && set_args+=(--set "time.end_time_s=$case_end_time")
-    /usr/bin/time -v -o "$dir.time" "$gsph" run "$case_file" -o "$dir" --quiet "${set_args[@]}" \
+    thread_env=()
+    [ -n "$threads" ] && thread_env=(env "OMP_NUM_THREADS=$threads")
+    /usr/bin/time -v -o "$dir.time" "${thread_env[@]}" "$gsph" run "$case_file" -o "$dir" --quiet "${set_args[@]}" \
       > "$dir.log" 2>&1 || { echo "bench.sh: $name run $k failed (see $dir.log)" >&2; exit 1; }
-    # The build that ran, as the binary states it in its archive: "0.1.0 (git ..., x86-64-v3)".
     build=$("$gsph" info "$dir/run.h5" | sed -n 's/^  version *//p')
-    /usr/bin/python3 - "$name" "$k" "$dir" "$load" "$case_file" "$build" >> "$records" <<'EOF'
+    /usr/bin/python3 - "$name" "$k" "$dir" "$load" "$case_file" "$build" "${threads:-default}" >> "$records" <<'EOF'
 import csv, json, re, sys
-name, k, run_dir, load, case_file, build = sys.argv[1:]
+name, k, run_dir, load, case_file, build, threads = sys.argv[1:]
+effective = json.load(open(f"{run_dir}/case.json"))
 summary = json.load(open(f"{run_dir}/summary.json"))
 rows = list(csv.DictReader(open(f"{run_dir}/stats.csv")))
 time_v = open(f"{run_dir}.time").read()
@@ -103,6 +134,8 @@ print(json.dumps({
     "density_iterations": sum(int(r["density_iterations"]) for r in rows) / max(steps, 1),
     "divergence_iterations": sum(int(r["divergence_iterations"]) for r in rows) / max(steps, 1),
     "stages": summary.get("stage_wall_time_s", {}),
+    "covariance": bool(effective.get("covariance", {}).get("enabled", False)), "threads": threads,
+    "frames": summary.get("frames", 0), "output_s": summary.get("output_wall_time_s", {}),
 }))
 EOF
     tail -n 1 "$records" | /usr/bin/python3 -c '
@@ -155,16 +188,22 @@ def wall_per_sim(r): return r["loop_wall_s"] / r["time_s"]
 def min_med(values, fmt):
     return f"{fmt.format(min(values))} / {fmt.format(statistics.median(values))}"
 
+counts = [len(v) for v in by_case.values()]
+usual = max(set(counts), key=counts.count)
+others = [f"{k} {len(v)}" for k, v in by_case.items() if len(v) != usual]
+runs_sentence = f"Each case ran {usual} times" + (f" (but {', '.join(others)})" if others else "")
 out = []
 out.append("# Performance: the reference dam break")
 out.append("")
 out.append("Generated by `scripts/bench.sh` (do not edit by hand). Scene: cases/bench/dam_break_*.json, "
            "the DFSPH reference implementation's dam break (1 m cube of water released in a 4 x 3 x 1.5 m "
            "tank, density tolerance 0.05 %, divergence 0.1 %, CFL factor 1, max dt 5 ms, cubic spline h = 4r) "
-           f"with Akinci 2012 boundary particles; double precision, built for {instruction_set}; "
+           "with Akinci 2012 boundary particles, and `default` (cases/default.json, the bundled scene as a fluid, "
+           "with its frames) where listed; a name+covariance is the case with the Gaussian covariance update on, "
+           f"name+1thread with OMP_NUM_THREADS=1; double precision, built for {instruction_set}; "
            f"{cores} cores, OpenMP threads: {threads}; "
            "simulated time per run: "
-           f"{end_time}; case overrides: {overrides.replace('--set ', '') or 'none'}. Each case ran {len(next(iter(by_case.values())))} times; figures are min / median over "
+           f"{end_time}; case overrides: {overrides.replace('--set ', '') or 'none'}. {runs_sentence}; figures are min / median over "
            "the runs. Times are of the steps (the sum of summary.json's stage_wall_time_s: full steps "
            "including neighbour search, without setup and frame output); "
            "peak memory is the process's maximum resident set (`/usr/bin/time -v`), divided by the fluid "
@@ -226,9 +265,47 @@ for name, runs in by_case.items():
     out.append(f"| {name} | " + " | ".join(cells) + f" | {ms_per_step(r):.1f} |")
 out.append("")
 out.append("Neighbor search includes the grid, both neighbour lists, the pair kernel table (grad W of "
-           "every pair, W of the boundary pairs) and the periodic spatial reordering; post-step hooks are the Gaussian covariance update (not part of the "
-           "reference's step; off in these scenes unless --set covariance.enabled=true).")
+           "every pair, W of the boundary pairs) and the periodic spatial reordering; update gaussians is "
+           "the Gaussian covariance update with its stretch limit (not part of the reference's step; off "
+           "in the bench scenes unless run as CASE+covariance).")
 out.append("")
+out.append("## The full pipeline: the Gaussian update and frame output (median run)")
+out.append("")
+out.append("Frame output is outside the steps: the seconds summary.json's output_wall_time_s gives per "
+           "writer (VTK series, HDF5 archive with its checkpoint, PNG frame), over the frames written "
+           "(frame 0 included); its share is of the run's wall time.")
+out.append("")
+out.append("| case | Gaussian update | steps | wall s per simulated s | ms per step | update share of the step | "
+           "frames | VTK ms per frame | archive ms per frame | PNG ms per frame | frame output share of the run |")
+out.append("|" + "---|" * 11)
+for name, runs in by_case.items():
+    runs_sorted = sorted(runs, key=lambda r: r["loop_wall_s"])
+    r = runs_sorted[len(runs_sorted) // 2]
+    if not r["stages"]:
+        continue
+    update = r["stages"].get("update_gaussians", 0) / max(sum(r["stages"].values()), 1e-300)
+    frames = max(r.get("frames", 0), 1)
+    out_s = r.get("output_s", {})
+    per_frame = lambda key: f"{1e3 * out_s[key] / frames:.1f}" if key in out_s else "-"
+    output_share = sum(v for k, v in out_s.items()) / r["run_wall_s"] if r["run_wall_s"] > 0 else 0
+    out.append(f"| {name} | {'on' if r.get('covariance') else 'off'} | {r['steps']} | "
+               f"{wall_per_sim(r):.1f} | {ms_per_step(r):.1f} | {100 * update:.1f} % | {r.get('frames', 0)} | "
+               f"{per_frame('vtk')} | {per_frame('archive')} | {per_frame('png')} | {100 * output_share:.1f} % |")
+out.append("")
+threaded = [(name, runs) for name, runs in by_case.items() if name.endswith("+1thread")]
+if threaded:
+    out.append("## One thread against the default (best runs)")
+    out.append("")
+    out.append("| case | ms per step, 1 thread | ms per step, default threads | speed-up |")
+    out.append("|---|---|---|---|")
+    for name, runs in threaded:
+        base_name = name[: -len("+1thread")]
+        if base_name not in by_case:
+            continue
+        one = min(ms_per_step(r) for r in runs)
+        default = min(ms_per_step(r) for r in by_case[base_name])
+        out.append(f"| {base_name} | {one:.1f} | {default:.1f} | {one / default:.2f} |")
+    out.append("")
 out.append("## Cost per particle-step against particle count")
 out.append("")
 base = by_case.get("dam_break_59k")

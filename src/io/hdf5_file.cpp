@@ -61,13 +61,8 @@ void write_1d(hid_t parent, const std::string& name, std::span<const T> values, 
   const hsize_t n = values.size();
   Handle space = checked(H5Screate_simple(1, &n, nullptr), H5Sclose, "dataspace for " + name);
   Handle properties = checked(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "properties for " + name);
-  // Chunk 64k elements; compress only when there is a chunk's worth of data (small ones stay flat).
-  if (n >= 1024) {
-    const hsize_t chunk = std::min<hsize_t>(n, 65536);
-    check(H5Pset_chunk(properties.id(), 1, &chunk), "chunking " + name);
-    check(H5Pset_shuffle(properties.id()), "shuffle filter " + name);
-    check(H5Pset_deflate(properties.id(), 4), "deflate filter " + name);
-  }
+  // Contiguous and uncompressed: deflate (level 4, after shuffling) made the files 25 % smaller but
+  // took 10x the write time of a frame and its checkpoint (docs/findings/performance.md).
   Handle set = checked(H5Dcreate2(parent, name.c_str(), file_type, space.id(), H5P_DEFAULT,
                                   properties.id(), H5P_DEFAULT),
                        H5Dclose, "creating dataset " + name);

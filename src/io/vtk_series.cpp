@@ -68,7 +68,8 @@ void write_poly_data(const std::string& path, vtkPolyData* poly) {
   writer->SetInputData(poly);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
+  // LZ4, not zlib: 6.7x faster to write for 27 % larger files (docs/findings/performance.md).
+  writer->SetCompressorTypeToLZ4();
   if (writer->Write() != 1) {
     std::remove(temporary.c_str());
     throw InputError(path + ": VTK could not write the file (directory writable? disk full?)");

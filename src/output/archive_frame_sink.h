@@ -14,6 +14,7 @@ class ArchiveFrameSink : public sim::FrameSink {
  public:
   void begin(const sim::RunInfo& info) override;
   // Needs frame.run (the run loop sets it).
+  const char* name() const override { return "archive"; }
   void write_frame(const sim::FrameInfo& frame, const ParticleSet& fluid,
                    const sph::BoundaryParticles* boundary) override;
   void interrupted(const sim::RunState& run) override;

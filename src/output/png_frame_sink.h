@@ -20,6 +20,7 @@ class PngFrameSink : public sim::FrameSink {
 
   void begin(const sim::RunInfo& info) override;
   // Renders when frame.step >= the step of the last PNG + frame_interval_steps (and at frame 0).
+  const char* name() const override { return "png"; }
   void write_frame(const sim::FrameInfo& frame, const ParticleSet& fluid,
                    const sph::BoundaryParticles* boundary) override;
   void finish(const sim::RunRecord& record) override;

@@ -16,6 +16,7 @@ class VtkFrameSink : public sim::FrameSink {
   VtkFrameSink(std::string case_name, double rest_density_kg_m3);
 
   void begin(const sim::RunInfo& info) override;
+  const char* name() const override { return "vtk"; }
   void write_frame(const sim::FrameInfo& frame, const ParticleSet& fluid,
                    const sph::BoundaryParticles* boundary) override;
 

@@ -5,6 +5,7 @@
 // with an error. A sink keeps its files valid after every write_frame (atomic writes or flushed
 // appends).
 #pragma once
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -37,6 +38,9 @@ struct RunRecord {
   std::vector<StepStats> steps;  // one per step done (without per-iteration histories)
   std::vector<ResidualHistory> histories;
   nlohmann::json summary;        // the content of summary.json
+  // Wall seconds spent writing frames, per sink name, and writing stats.csv / summary.json
+  // ("run_files"), by this process.
+  std::map<std::string, double> output_wall_time_s;
 };
 
 // The run loop's own state that a resumed run needs besides the simulation's.
@@ -70,6 +74,8 @@ class FrameSink {
   // A signal stopped the run between frames; `run` is what `gsph run --resume` continues from.
   virtual void interrupted(const RunState& /*run*/) {}
   virtual void finish(const RunRecord& /*record*/) {}
+  // The key of this sink's frame-writing time in summary.json's output_wall_time_s.
+  virtual const char* name() const = 0;
 };
 
 }  // namespace gsph::sim

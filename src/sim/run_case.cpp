@@ -92,6 +92,8 @@ nlohmann::json make_summary(const Simulation& simulation, const RunRecord& recor
                             {"divergence_solve", t.divergence_solve_s},
                             {"update_gaussians", t.update_gaussians_s},
                             {"other", t.other_s}};
+  // Outside the steps: frames per sink and the run files, as written so far by this process.
+  s["output_wall_time_s"] = record.output_wall_time_s;
   return s;
 }
 
@@ -122,8 +124,12 @@ RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective
   auto write_frame = [&] {
     const RunState run{simulation, record, {frame + 1, loop.next_frame_time_s}};
     const FrameInfo info{frame, simulation.step_count(), simulation.time_s(), &run};
-    for (FrameSink* sink : options.sinks)
+    for (FrameSink* sink : options.sinks) {
+      const auto begin = std::chrono::steady_clock::now();
       sink->write_frame(info, simulation.fluid(), simulation.boundary());
+      record.output_wall_time_s[sink->name()] +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    }
     ++frame;
   };
   auto finish = [&](const std::string& status, const std::string& message) {
@@ -171,9 +177,12 @@ RunRecord run_simulation(Simulation& simulation, const nlohmann::json& effective
       }
       if (frame_due) write_frame();
       if (!options.run_dir.empty() && (frame_due || stats.step % out.stats_flush_interval_steps == 0)) {
+        const auto begin = std::chrono::steady_clock::now();
         record.summary =
             make_summary(simulation, record, options.scene, "running", "", frame, wall());
         write_run_files(options.run_dir, record);
+        record.output_wall_time_s["run_files"] +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
       }
       if (options.handle_interrupts && interrupt_requested()) {
         const RunState run{simulation, record, loop};

@@ -3,7 +3,7 @@
 writes a PNG that is larger than a thumbnail and not blank, the tables carry the input's values,
 the fitted convergence orders and the replayed frame times are the exact ones, and a partial report
 directory is plotted without failing; scripts/compare.sh refuses a bad command line before it
-builds anything.
+builds anything, and scripts/bench.sh a bad case spec before it runs one.
 Usage: plots_test.py SCRIPTS_DIR  (the repository's scripts/)"""
 import csv
 import json
@@ -230,6 +230,16 @@ class Plots(unittest.TestCase):
             result = subprocess.run(["bash", script] + args, capture_output=True, text=True)
             self.assertEqual(result.returncode, 2, (args, result.stdout, result.stderr))
             self.assertNotIn("building", result.stdout + result.stderr)
+
+    def test_bench_script_refuses_a_bad_case_spec_before_running(self):
+        script = os.path.join(SCRIPTS, "bench.sh")
+        case = os.path.join(os.path.dirname(SCRIPTS), "cases", "bench", "dam_break_7k.json")
+        for spec, message in (("bogus", "unknown item"), ("threads=0", "threads expects"),
+                              ("covariance,repeat=x", "repeat expects")):
+            result = subprocess.run(["bash", script, f"{case}@{spec}", "--no-build"],
+                                    capture_output=True, text=True)
+            self.assertEqual(result.returncode, 2, (spec, result.stdout, result.stderr))
+            self.assertIn(message, result.stderr)
 
 
 if __name__ == "__main__":

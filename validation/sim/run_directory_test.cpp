@@ -43,6 +43,7 @@ RunOptions quiet_run(const output::RunCase& c, const std::string& dir, std::vect
 
 class CountingSink : public FrameSink {
  public:
+  const char* name() const override { return "test"; }
   void write_frame(const FrameInfo& info, const ParticleSet& fluid, const sph::BoundaryParticles*) override {
     frames.push_back(info);
     particles = fluid.size();
@@ -75,6 +76,10 @@ TEST(RunDirectory, WritesCaseStatsHistoriesSummaryAndFrames) {
   EXPECT_EQ(sink.frames.front().frame, 0);  // the initial state
   EXPECT_EQ(static_cast<long>(sink.frames.size()), 1 + steps / 10);
   EXPECT_EQ(sink.finished_steps, static_cast<std::size_t>(steps));
+  // Frame output is timed per sink, and the run files on their own.
+  const nlohmann::json output = io::parse_json_file(dir + "/summary.json")["output_wall_time_s"];
+  EXPECT_TRUE(output.contains("test")) << output.dump();
+  EXPECT_TRUE(output.contains("run_files")) << output.dump();
 }
 
 // The Gaussian update is a stage of its own: timed when the case updates covariances, zero when it
@@ -104,6 +109,7 @@ TEST(RunDirectory, StageTimesCountTheGaussianUpdateOnlyWhenItRuns) {
 
 class FirstFrameSink : public FrameSink {
  public:
+  const char* name() const override { return "test"; }
   void write_frame(const FrameInfo& info, const ParticleSet& fluid, const sph::BoundaryParticles*) override {
     if (info.frame == 0) first = fluid;
   }
