@@ -6,7 +6,10 @@
 // pass), against the same work in separate passes (update_covariances, a copy of every Sigma,
 // limit_covariance_stretch), at the 59k dam break's particle count and at 1M; "Stretched" starts
 // every other Gaussian 3r x r x 0.5r, beyond the limit's bounds (about half of the default case's
-// Gaussians are limited each step), the others r^2 I. Sigma is reset between iterations (untimed).
+// Gaussians are limited each step), the others r^2 I; "AtTheCaps" starts every Gaussian as the dam
+// break holds most of them after 0.5 s: one thin axis at the floor, the top at the cap, the middle
+// one in between, randomly oriented (the limit's closed-form path). Sigma is reset between
+// iterations (untimed).
 // Wall-clock rate (the passes are multithreaded). Label: fixed seed 7, threads = OMP default.
 #include <benchmark/benchmark.h>
 #include <omp.h>
@@ -90,22 +93,36 @@ struct StepScene {
   std::vector<Mat3> initial_covariances;
 };
 
-StepScene step_scene(std::size_t n, bool stretched) {
+enum class Start { spheres, stretched, at_the_caps };
+
+StepScene step_scene(std::size_t n, Start start) {
   StepScene s{jittered_lattice(n), {}, {}};
   const double r = 0.25 * s.scene.h;
   const sph::Kernel kernel(sph::KernelType::cubic_spline, s.scene.h);
   sph::compute_pair_kernels(s.pairs, kernel, s.scene.particles.position_m, s.scene.particles.mass_kg, {},
                             s.scene.neighbors);
-  if (stretched)
+  if (start == Start::stretched)
     for (std::size_t i = 0; i < n; i += 2)
       s.scene.particles.covariance_m2[i] = covariance_from_scale_rotation(
           Vec3(3, 1, 0.5) * r, Eigen::Quaterniond(1, 0.1 * (i % 7), 0.2, 0.3));
+  if (start == Start::at_the_caps) {
+    // The default limit: largest std-dev 0.5 h, anisotropy 4.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::normal_distribution<double> g;
+    const double cap = 0.5 * s.scene.h;
+    for (std::size_t i = 0; i < n; ++i) {
+      Eigen::Quaterniond q(g(rng), g(rng), g(rng), g(rng));
+      s.scene.particles.covariance_m2[i] = covariance_from_scale_rotation(
+          Vec3(cap / 4, cap * (0.3 + 0.6 * u(rng)), cap), q.normalized());
+    }
+  }
   s.initial_covariances = s.scene.particles.covariance_m2;
   return s;
 }
 
-void run_step(benchmark::State& state, bool fused, bool stretched) {
-  StepScene s = step_scene(static_cast<std::size_t>(state.range(0)), stretched);
+void run_step(benchmark::State& state, bool fused, Start start) {
+  StepScene s = step_scene(static_cast<std::size_t>(state.range(0)), start);
   ParticleSet& p = s.scene.particles;
   const sph::Kernel kernel(sph::KernelType::cubic_spline, s.scene.h);
   const gaussian::CovarianceSettings settings;
@@ -131,10 +148,13 @@ void run_step(benchmark::State& state, bool fused, bool stretched) {
   state.SetLabel("seed 7, threads " + std::to_string(omp_get_max_threads()));
 }
 
-void BM_SimulationStepFused(benchmark::State& state) { run_step(state, true, false); }
-void BM_SimulationStepSeparatePasses(benchmark::State& state) { run_step(state, false, false); }
-void BM_SimulationStepFusedStretched(benchmark::State& state) { run_step(state, true, true); }
-void BM_SimulationStepSeparatePassesStretched(benchmark::State& state) { run_step(state, false, true); }
+void BM_SimulationStepFused(benchmark::State& state) { run_step(state, true, Start::spheres); }
+void BM_SimulationStepSeparatePasses(benchmark::State& state) { run_step(state, false, Start::spheres); }
+void BM_SimulationStepFusedStretched(benchmark::State& state) { run_step(state, true, Start::stretched); }
+void BM_SimulationStepSeparatePassesStretched(benchmark::State& state) {
+  run_step(state, false, Start::stretched);
+}
+void BM_SimulationStepFusedAtTheCaps(benchmark::State& state) { run_step(state, true, Start::at_the_caps); }
 
 // 59,319 = the particles of cases/bench/dam_break_59k.json.
 #define GSPH_STEP_SIZES Arg(59319)->Arg(1 << 20)->Unit(benchmark::kMillisecond)->UseRealTime()
@@ -142,6 +162,7 @@ BENCHMARK(BM_SimulationStepFused)->GSPH_STEP_SIZES;
 BENCHMARK(BM_SimulationStepSeparatePasses)->GSPH_STEP_SIZES;
 BENCHMARK(BM_SimulationStepFusedStretched)->GSPH_STEP_SIZES;
 BENCHMARK(BM_SimulationStepSeparatePassesStretched)->GSPH_STEP_SIZES;
+BENCHMARK(BM_SimulationStepFusedAtTheCaps)->GSPH_STEP_SIZES;
 
 }  // namespace
 

@@ -23,8 +23,8 @@ constexpr double kCapTolerance = 1e-6;
 // same bound by this (relative to lambda_max), far above their closed-form error of ~1e-8.
 constexpr double kPairMargin = 1e-6;
 // The closed-form eigen-decomposition is used only where the eigenvalues are this far apart
-// (relative to the largest): its eigenvectors then carry about 4e-13 of error at most, and the
-// clamped Sigma well under 1e-13 (validation/gaussian/covariance_stretch_limit_test.cpp).
+// (relative to the largest): its eigenvectors then carry O(eps / 0.05^2), about 9e-14 (measured
+// against the iterative solver: docs/validation.md#covariance-stretch-closed-form).
 constexpr double kSeparation = 0.05;
 
 struct Principal {
