@@ -1,6 +1,9 @@
 add_library(gsph_reference
+  complementarity.cpp
   density_system.cpp
   direct_solve.cpp
   direct_density_solve.cpp
+  direct_divergence_solve.cpp
+  independent_system.cpp
 )
 target_link_libraries(gsph_reference PUBLIC gsph_sph SuiteSparse::all)

@@ -6,12 +6,6 @@
 
 namespace gsph::reference {
 
-double average_compression_percent(const Vector& error, double rest_density_kg_m3) {
-  double sum = 0;  // index order: deterministic
-  for (Eigen::Index i = 0; i < error.size(); ++i) sum += std::max(error[i], 0.0) / rest_density_kg_m3;
-  return error.size() > 0 ? 100.0 * sum / static_cast<double>(error.size()) : 0.0;
-}
-
 sph::SolveReport solve_density_direct(ParticleSet& particles, const sph::StepPairs& pairs,
                                       double dt_s, double rest_density_kg_m3,
                                       const DirectDensitySolveSettings& settings,
@@ -24,7 +18,6 @@ sph::SolveReport solve_density_direct(ParticleSet& particles, const sph::StepPai
   const DensitySystem system = assemble_system(particles, pairs);
   out.timings.assembly_s = system.assembly_s;
   const Vector initial_error = predicted_density_error(particles, pairs, dt_s, rest_density_kg_m3);
-  const Vector b = -initial_error / (dt_s * dt_s);
   report.initial_error_percent = average_compression_percent(initial_error, rest_density_kg_m3);
   const double threshold = settings.activation_error_percent / 100 * rest_density_kg_m3;
   // A particle without neighbours has A_ii = 0 (no pressure can act on it): never in the set.
@@ -36,34 +29,20 @@ sph::SolveReport solve_density_direct(ParticleSet& particles, const sph::StepPai
                   [](double q_i) { return q_i > 0; });
   std::vector<char> active(n);
   for (std::size_t i = 0; i < n; ++i)
-    active[i] = system.diagonal[i] < 0 &&
-                (!has_last_step || particles.kappa_density[i] > 0 || initial_error[i] > threshold);
-  Vector q = Vector::Zero(n);
-  Vector error = initial_error;
-  while (report.iterations < settings.max_active_set_iterations) {
-    const DirectSolveResult solved =
-        solve_on_active_set(system, b, active, default_factorization(system));
-    ++report.iterations;
-    out.timings.assembly_s += solved.timings.assembly_s;
-    out.timings.factorization_s += solved.timings.factorization_s;
-    out.timings.solve_s += solved.timings.solve_s;
-    out.relative_residual = solved.relative_residual;
-    if (!solved.factorization_ok) break;
-    q = solved.q;
-    error = initial_error + (dt_s * dt_s) * (system.A * q);
-    report.history_percent.push_back(average_compression_percent(error, rest_density_kg_m3));
-    bool changed = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      const bool keep = active[i] ? q[i] > 0 : system.diagonal[i] < 0 && error[i] > threshold;
-      changed = changed || keep != static_cast<bool>(active[i]);
-      active[i] = keep;
-    }
-    if (!changed) {
-      out.active_set_stable = true;
-      break;
-    }
-  }
-  for (std::size_t i = 0; i < n; ++i) q[i] = std::max(q[i], 0.0);  // only if the loop gave up
+    active[i] = !has_last_step || particles.kappa_density[i] > 0 || initial_error[i] > threshold;
+  ComplementaritySettings loop;
+  loop.max_iterations = settings.max_active_set_iterations;
+  loop.activation_error_kg_m3 = threshold;
+  const ComplementaritySolution solution =
+      solve_complementarity(system, initial_error, dt_s, rest_density_kg_m3, active, loop);
+  report.iterations = solution.iterations;
+  report.history_percent = solution.history_percent;
+  out.timings.assembly_s += solution.timings.assembly_s;
+  out.timings.factorization_s += solution.timings.factorization_s;
+  out.timings.solve_s += solution.timings.solve_s;
+  out.relative_residual = solution.relative_residual;
+  out.active_set_stable = solution.stable;
+  const Vector& q = solution.q;
   std::copy(q.data(), q.data() + n, particles.kappa_density.begin());
   sph::apply_stiffness_to_velocities(particles, pairs, {q.data(), n}, dt_s);  // v += dt G q
   const Vector final_error = predicted_density_error(particles, pairs, dt_s, rest_density_kg_m3);

@@ -5,6 +5,7 @@
 // iterative solve; it writes the same fields solve_density does.
 #pragma once
 #include "core/settings_fields.h"
+#include "reference/complementarity.h"
 #include "reference/direct_solve.h"
 #include "sph/solve_report.h"
 
@@ -42,8 +43,5 @@ sph::SolveReport solve_density_direct(ParticleSet& particles, const sph::StepPai
                                       double dt_s, double rest_density_kg_m3,
                                       const DirectDensitySolveSettings& settings,
                                       DirectDensitySolveDetails* details = nullptr);
-
-// Average over particles of max(e_i, 0) / rho0, in %: the error measure of solve_density.
-double average_compression_percent(const Vector& error, double rest_density_kg_m3);
 
 }  // namespace gsph::reference

@@ -6,6 +6,7 @@
 #include "sim/covariance_hook.h"
 #include "sim/initial_state.h"
 #include "reference/direct_density_solve.h"
+#include "reference/direct_divergence_solve.h"
 #include "sph/advect.h"
 #include "sph/density_and_factor.h"
 #include "sph/density_solve.h"
@@ -121,9 +122,12 @@ void Simulation::refresh_geometry() {
 
 sph::SolveReport Simulation::solve_divergence(double dt_s) {
   StageTimer timer(stage_times_.divergence_solve_s);
-  return sph::solve_divergence(fluid_, step_pairs(), factor_, dt_s,
-                               settings_.fluid.rest_density_kg_m3, settings_.solver.divergence,
-                               scratch_);
+  const sph::DivergenceSolveSettings& divergence = settings_.solver.divergence;
+  if (settings_.solver.pressure == PressureSolver::direct && divergence.enabled)
+    return reference::solve_divergence_direct(fluid_, step_pairs(), dt_s, settings_.fluid.rest_density_kg_m3,
+                                              divergence.min_neighbors, settings_.solver.direct);
+  return sph::solve_divergence(fluid_, step_pairs(), factor_, dt_s, settings_.fluid.rest_density_kg_m3,
+                               divergence, scratch_);
 }
 
 void Simulation::finish_statistics(StepStats& stats) {

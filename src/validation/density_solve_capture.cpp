@@ -19,6 +19,8 @@ CapturedDensitySolve capture_density_solve(const sim::CaseSettings& settings, do
     captured.boundary_mass_kg.assign(c.pairs.boundary_mass_kg.begin(), c.pairs.boundary_mass_kg.end());
     captured.boundary_pressure_factor = c.pairs.boundary_pressure_factor;
     captured.factor = c.factor;
+    if (simulation.boundary() != nullptr) captured.boundary_position_m = simulation.boundary()->position_m;
+    captured.support_radius_m = simulation.kernel().support_radius_m();
     captured.dt_s = c.dt_s;
     captured.time_s = start_time;
     done = true;

@@ -21,6 +21,8 @@ struct CapturedDensitySolve {
   double rest_density_kg_m3 = 0;
   double time_s = 0;  // simulated time at the start of the captured step
   double boundary_pressure_factor = 1;  // StepPairs::boundary_pressure_factor of the case
+  std::vector<Vec3> boundary_position_m;  // for a reference that builds its own pairs
+  double support_radius_m = 0;
 
   sph::StepPairs pairs() const {
     return {neighbors, kernels, boundary_mass_kg, boundary_pressure_factor};

@@ -7,7 +7,9 @@
 
 #include "io/atomic_file.h"
 #include "reference/direct_density_solve.h"
+#include "reference/complementarity.h"
 #include "reference/direct_solve.h"
+#include "reference/independent_system.h"
 #include "sph/density_solve.h"
 #include "sph/pressure_update.h"
 #include "validation/density_solve_capture.h"
@@ -134,6 +136,82 @@ IterativeRun run_iterative(const CapturedDensitySolve& c, double tolerance_perce
 
 double relative_difference(const Vector& a, const Vector& b) { return (a - b).norm() / b.norm(); }
 
+// The independent reference (reference/independent_system.h): its own pairs, densities, rates and
+// active set. Checked: its complementarity solution is exact; the error the default
+// compression-only DFSPH solve (the one users run) reports is the one the reference measures on
+// the velocities it leaves. Reported: the reference's q against the solver-assembled direct
+// solve and against both DFSPH updates. Only for the walls' own pressure term and uniform masses
+// (the reference assembles A = -G^T G).
+void compare_with_independent_reference(const std::string& scene, const CapturedDensitySolve& c,
+                                        const Vector& direct_q, CaseResult& r) {
+  if (c.boundary_pressure_factor != 1 || !reference::has_uniform_masses(c.fluid)) return;
+  const std::size_t n = c.fluid.size();
+  const double rho0 = c.rest_density_kg_m3;
+  auto independent_error = [&](std::span<const Vec3> velocity, reference::IndependentSystem* keep) {
+    reference::IndependentSystem s = reference::build_independent_system(
+        {c.fluid.position_m, velocity, c.fluid.mass_kg, c.boundary_position_m, rho0, c.support_radius_m});
+    const Vector e = s.density_kg_m3 + c.dt_s * s.density_rate_kg_m3_s -
+                     Vector::Constant(static_cast<Eigen::Index>(n), rho0);
+    if (keep != nullptr) *keep = std::move(s);
+    return e;
+  };
+  reference::IndependentSystem system;
+  const Vector e0 = independent_error(c.fluid.velocity_m_s, &system);
+  std::vector<char> start(n);
+  for (std::size_t i = 0; i < n; ++i) start[i] = e0[i] > 0;
+  reference::ComplementaritySettings loop;
+  loop.activation_error_kg_m3 = 1e-12 * rho0;  // as solver.pressure = direct (1e-10 % of rho0)
+  const reference::ComplementaritySolution solution =
+      reference::solve_complementarity(system.system, e0, c.dt_s, rho0, start, loop);
+  const std::string key = scene + ".independent";
+  r.at_least(key + ".active_set_stable", solution.stable ? 1 : 0, 1,
+             "the reference's own active-set loop settles (docs/validation.md#independent-reference)");
+  r.report(key + ".active_set_iterations", solution.iterations, "factorisations, from the compressed particles");
+  r.report(key + ".active_particles", static_cast<double>(solution.active_particles), "q > 0");
+  r.at_most(key + ".complementarity_residual_kg_m3", solution.complementarity_residual_kg_m3,
+            1e-10 * e0.norm() + 100 * kEps * rho0,
+            "max |e_i| where q_i > 0 and max(e_i, 0) elsewhere: the linear solve's 1e-10 residual plus "
+            "100 eps rho0 of round-off in rho*");
+  r.report(key + ".q_vs_solver_direct_relative_difference", relative_difference(solution.q, direct_q),
+           "the same problem from the solver's pair tables (single-precision gradients) and its active set");
+
+  // The default compression-only solve at the case's default tolerance, from q = 0.
+  sph::DensitySolveSettings defaults;
+  defaults.warm_start_factor = 0;
+  for (const sph::JacobiUpdate update : {sph::JacobiUpdate::compression_only, sph::JacobiUpdate::projected}) {
+    ParticleSet fluid = c.fluid;
+    std::fill(fluid.kappa_density.begin(), fluid.kappa_density.end(), 0.0);
+    sph::DensitySolveSettings settings = defaults;
+    settings.update = update;
+    if (update == sph::JacobiUpdate::projected) settings.relaxation = 0.5;
+    sph::SolveScratch scratch;
+    const sph::SolveReport report =
+        sph::solve_density(fluid, c.pairs(), c.factor, c.dt_s, rho0, settings, scratch);
+    const Vector q = Eigen::Map<const Vector>(fluid.kappa_density.data(), static_cast<Eigen::Index>(n));
+    const std::string name = key + (update == sph::JacobiUpdate::projected ? ".projected" : ".compression_only");
+    r.report(name + ".iterations", report.iterations, "DFSPH density solve from q = 0 at 0.01 %");
+    r.report(name + ".q_relative_difference", relative_difference(q, solution.q),
+             "against the reference's complementarity solution");
+    if (update != sph::JacobiUpdate::compression_only) continue;
+    // Its velocities judged by the reference: the average compression it claims to have reached.
+    // The reference's predicted error differs from the solver's by at most 6e-8 dt sum |terms| +
+    // 1e-12 rho0 per particle (validation/reference/independent_system_test.cpp).
+    reference::IndependentSystem after;
+    const Vector e = independent_error(fluid.velocity_m_s, &after);
+    double margin = 0;
+    for (std::size_t i = 0; i < n; ++i) margin += 6e-8 * c.dt_s * after.density_rate_magnitude[i] + 1e-12 * rho0;
+    const double margin_percent = 100 * margin / static_cast<double>(n) / rho0;
+    const double measured = reference::average_compression_percent(e, rho0);
+    r.report(name + ".converged", report.converged ? 1 : 0, "within max_iterations (100, the default)");
+    r.report(name + ".independent_average_compression_percent", measured,
+             "the average compression its velocities leave, measured by the reference");
+    r.at_most(name + ".reported_vs_independent_error_percent", std::abs(measured - report.final_error_percent),
+              margin_percent,
+              "the error the solver reports (stats.csv) against the reference's measure of its result: "
+              "within the bound of the two codes' difference");
+  }
+}
+
 // Cross-check 3 and 4 on one captured step; rows of the tolerance table go to `csv`.
 void compare_on_scene(const std::string& scene, const CapturedDensitySolve& c, CaseResult& r,
                       std::string& csv) {
@@ -197,6 +275,8 @@ void compare_on_scene(const std::string& scene, const CapturedDensitySolve& c, C
   r.report(scene + ".active_set_loop_vs_reference_relative_difference",
            relative_difference(Eigen::Map<const Vector>(looped.kappa_density.data(), n), direct.q),
            "active-set loop vs direct solve on the DFSPH set");
+
+  compare_with_independent_reference(scene, c, direct.q, r);
 
   // The tolerance ladder.
   double previous = std::numeric_limits<double>::infinity();
