@@ -1,5 +1,6 @@
 #include "reference/independent_system.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -129,7 +130,9 @@ IndependentSystem build_independent_system(const IndependentInput& in) {
   out.system.G = G;
   out.system.A = SparseMatrix(D * G);
   out.system.diagonal = out.system.A.diagonal();
-  out.system.symmetric = true;  // uniform masses and the wall term once: A = -G^T G (checked by the caller)
+  // With the wall term carried once, A = -G^T G exactly when the masses are uniform (CHOLMOD).
+  out.system.symmetric = std::all_of(in.mass_kg.begin(), in.mass_kg.end(),
+                                     [&](double m) { return m == in.mass_kg.front(); });
   out.system.assembly_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }

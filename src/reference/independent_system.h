@@ -3,6 +3,8 @@
 // neighbour search (a hash of cells of the support radius), its own Akinci boundary volumes, its
 // own summation densities, density rates and assembly of G and A = D G (the formulas of
 // density_system.h). It shares with the solver only the particle state and the linear algebra.
+// The walls carry their own pressure term once (BoundaryPressure::own); the mirrored term is not
+// modelled.
 #pragma once
 #include <span>
 #include <vector>
