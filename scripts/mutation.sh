@@ -1,0 +1,186 @@
+#!/usr/bin/env bash
+# Mutation testing (docs/validation.md#mutation-testing): applies each mutant of validation/mutants/
+# in turn, rebuilds build/ incrementally, runs the CI test selection (test.sh's ctest stage), puts
+# the source back and records which tests failed. A bug mutant is killed when a test fails; a
+# harmless change (validation/mutants/harmless/) must pass every test.
+#
+#   scripts/mutation.sh [--fast] [--smoke] [-o REPORT] [MUTANT...]
+#
+# MUTANT: a .patch (first line "# description", then a git diff) or an .env file (first line
+# "# description", then VAR=value lines set for the tests); default: every file of
+# validation/mutants/{bugs,holdout,harmless}. --fast stops each test run at the first failure
+# (the report then names only that test). --smoke is CI's check that this script works: the three
+# entries of validation/mutants/smoke.txt, each with its own test selection and expected outcome;
+# exit 1 if one differs. Without --smoke each entry's row replaces its old one in
+# results/mutation/rows.tsv (so a list can be run in parts), the report results/mutation.md is
+# rendered from all rows, and the exit status is 0 however many mutants survive.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+
+fast=0 smoke=0 report=results/mutation.md
+mutants=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --fast) fast=1 ;;
+    --smoke) smoke=1 ;;
+    -o) [ $# -ge 2 ] || { echo "mutation.sh: -o needs a file" >&2; exit 2; }; report=$2; shift ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -*) echo "mutation.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
+    *) mutants+=("$1") ;;
+  esac
+  shift
+done
+
+# Test selection per entry: test.sh's (no known_failure, no long), or smoke.txt's own.
+default_tests=(-LE "known_failure|long")
+per_test_timeout=${GSPH_MUTATION_TEST_TIMEOUT:-600}
+
+declare -A expect=() selection=() target=()
+if [ "$smoke" = 1 ]; then
+  [ ${#mutants[@]} -eq 0 ] || { echo "mutation.sh: --smoke takes no mutant list" >&2; exit 2; }
+  # smoke.txt: MUTANT EXPECTED(killed|passes) BUILD-TARGET CTEST-REGEX
+  while read -r file outcome build_target regex; do
+    case "$file" in ''|'#'*) continue ;; esac
+    mutants+=("validation/mutants/$file")
+    expect[validation/mutants/$file]=$outcome
+    target[validation/mutants/$file]=$build_target
+    selection[validation/mutants/$file]=$regex
+  done < validation/mutants/smoke.txt
+elif [ ${#mutants[@]} -eq 0 ]; then
+  for set in bugs holdout harmless; do
+    for f in validation/mutants/$set/*.patch validation/mutants/$set/*.env; do
+      [ -e "$f" ] && mutants+=("$f")
+    done
+  done
+fi
+
+for m in "${mutants[@]}"; do
+  [ -f "$m" ] || { echo "mutation.sh: no mutant file $m" >&2; exit 2; }
+  head -1 "$m" | grep -q '^# ' || { echo "mutation.sh: $m: first line must be '# description'" >&2; exit 2; }
+  case "$m" in
+    *.patch)
+      git apply --check "$m" 2>/dev/null ||
+        { echo "mutation.sh: $m does not apply to the working tree" >&2; exit 2; }
+      for f in $(git apply --numstat "$m" | cut -f3); do
+        git diff --quiet -- "$f" ||
+          { echo "mutation.sh: $f has uncommitted changes; commit or stash them first" >&2; exit 2; }
+      done ;;
+    *.env) ;;
+    *) echo "mutation.sh: $m: a mutant is a .patch or an .env file" >&2; exit 2 ;;
+  esac
+done
+
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+bash scripts/deps.sh
+bash scripts/build.sh >/dev/null
+
+applied=""
+restore() {
+  if [ -n "$applied" ]; then git apply -R "$applied"; applied=""; fi
+}
+trap 'restore' EXIT
+trap 'restore; exit 130' INT TERM
+
+build() {  # build [TARGET]
+  if [ -n "${1:-}" ]; then cmake --build build -j "$(nproc)" --target "$1"
+  else cmake --build build -j "$(nproc)"; fi
+}
+
+# run_tests FAILED-FILE CTEST-ARGS...: runs ctest with the entry's variables, appends the names of
+# failed tests to FAILED-FILE; fails if a test failed. Sets ran_any when a test ran.
+ran_any=""
+run_tests() {
+  local failed_file=$1 log
+  shift
+  log=$(mktemp)
+  rm -f build/Testing/Temporary/LastTestsFailed.log
+  (cd build && env "${env_vars[@]}" ctest -j "$(nproc)" --timeout "$per_test_timeout" "$@" \
+     >"$log" 2>&1) || true
+  grep -q "tests passed" "$log" && ran_any=1
+  rm -f "$log"
+  if [ -s build/Testing/Temporary/LastTestsFailed.log ]; then
+    cut -d: -f2- build/Testing/Temporary/LastTestsFailed.log | sed 's/  *#.*//' >> "$failed_file"
+    return 1
+  fi
+}
+
+rows=$(mktemp)
+failures=0
+revision=$(git rev-parse --short HEAD)
+git diff --quiet HEAD -- src validation || revision="$revision+changes"
+built_targets=()
+for m in "${mutants[@]}"; do
+  name=${m#validation/mutants/}
+  description=$(head -1 "$m" | sed 's/^# //')
+  build_target=${target[$m]:-}
+  if [ -n "${selection[$m]:-}" ]; then tests=(-R "${selection[$m]}"); else tests=("${default_tests[@]}"); fi
+  env_vars=()
+  ran_any=""
+  start=$(date +%s)
+  echo "mutation.sh: $name: $description" >&2
+  outcome=""
+  case "$m" in
+    *.patch)
+      git apply "$m"
+      applied=$m ;;
+    *.env)
+      while IFS= read -r line; do
+        case "$line" in ''|'#'*) ;; *) env_vars+=("$line") ;; esac
+      done < "$m" ;;
+  esac
+  built_targets+=("${build_target:-all}")
+  if ! build "$build_target" >"$rows.build" 2>&1; then
+    outcome="BUILD FAILED"
+    tail -20 "$rows.build" >&2
+  else
+    failed=$(mktemp)
+    if [ "$fast" = 1 ] && [ -z "${selection[$m]:-}" ]; then
+      # The unit tests (about 30 s) first; the validation cases only if they all pass.
+      run_tests "$failed" --stop-on-failure -L unit "${tests[@]}" &&
+        run_tests "$failed" --stop-on-failure -LE "known_failure|long|unit" || true
+    else
+      run_tests "$failed" "${tests[@]}" || true
+    fi
+    if [ -s "$failed" ]; then
+      outcome=$(paste -sd ' ' "$failed")
+    elif [ -z "$ran_any" ]; then
+      outcome="NO TESTS RAN"
+    else
+      outcome="passed"
+    fi
+    rm -f "$failed"
+  fi
+  if [ "$fast" = 1 ] && [ "$outcome" != passed ]; then outcome="$outcome (first failure; --fast)"; fi
+  restore
+  seconds=$(( $(date +%s) - start ))
+  echo "mutation.sh: $name: $outcome (${seconds} s)" >&2
+  printf '%s\t%s\t%s\t%s\t%s\n' "$name" "$description" "$outcome" "$seconds" "$revision" >> "$rows"
+  if [ "$smoke" = 1 ]; then
+    want=${expect[$m]}
+    if { [ "$want" = killed ] && { [ "$outcome" = passed ] || [ "$outcome" = "BUILD FAILED" ] || [ "$outcome" = "NO TESTS RAN" ]; }; } ||
+       { [ "$want" = passes ] && [ "$outcome" != passed ]; }; then
+      echo "mutation.sh: smoke: $name should be $want, got: $outcome" >&2
+      failures=$((failures + 1))
+    fi
+  fi
+done
+trap - EXIT
+echo "mutation.sh: rebuilding the unmutated source" >&2
+if printf '%s\n' "${built_targets[@]}" | grep -qx all; then build "" >/dev/null
+else for t in $(printf '%s\n' "${built_targets[@]}" | sort -u); do build "$t" >/dev/null; done; fi
+
+if [ "$smoke" = 1 ]; then
+  rm -f "$rows" "$rows".*
+  [ "$failures" = 0 ] && echo "mutation.sh: smoke passed (${#mutants[@]} entries as expected)"
+  exit $(( failures > 0 ))
+fi
+mkdir -p results/mutation
+all=results/mutation/rows.tsv
+touch "$all"
+{ awk -F'\t' 'NR == FNR { fresh[$1] = 1; next } !($1 in fresh)' "$rows" "$all"; cat "$rows"; } |
+  sort -t$'\t' -k1,1 > "$all.new"
+mv "$all.new" "$all"
+rm -f "$rows" "$rows".*
+python3 scripts/mutation_report.py "$all" validation/mutants > "$report"
+echo "mutation.sh: wrote $report" >&2
