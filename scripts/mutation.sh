@@ -35,6 +35,8 @@ done
 # Test selection per entry: test.sh's (no known_failure, no long), or smoke.txt's own.
 default_tests=(-LE "known_failure|long")
 per_test_timeout=${GSPH_MUTATION_TEST_TIMEOUT:-600}
+# The validation cases that take minutes on 2 cores (ordering in --fast only; every case runs).
+slow_cases='SettledColumnDirect|FillingAblation|DamBreak|FluidCases\.Hydrostatic$|ViscousShearWave|RestingColumn'
 
 declare -A expect=() selection=() target=()
 if [ "$smoke" = 1 ]; then
@@ -136,9 +138,12 @@ for m in "${mutants[@]}"; do
   else
     failed=$(mktemp)
     if [ "$fast" = 1 ] && [ -z "${selection[$m]:-}" ]; then
-      # The unit tests (about 30 s) first; the validation cases only if they all pass.
+      # Cheapest first, each phase only if the last passed: the unit tests (about 30 s), the
+      # validation cases of seconds, then the minute-scale ones (slow_cases).
       run_tests "$failed" --stop-on-failure -L unit "${tests[@]}" &&
-        run_tests "$failed" --stop-on-failure -LE "known_failure|long|unit" || true
+        run_tests "$failed" --stop-on-failure -L validation -LE "known_failure|long" -E "$slow_cases" &&
+        run_tests "$failed" --stop-on-failure -L validation -LE "known_failure|long" -R "$slow_cases" ||
+        true
     else
       run_tests "$failed" "${tests[@]}" || true
     fi
