@@ -4,33 +4,55 @@
 # the source back and records which tests failed. A bug mutant is killed when a test fails; a
 # harmless change (validation/mutants/harmless/) must pass every test.
 #
-#   scripts/mutation.sh [--fast] [--smoke] [-o REPORT] [MUTANT...]
+#   scripts/mutation.sh [--fast] [--resume] [-o REPORT] [MUTANT...]
+#   scripts/mutation.sh --report | --smoke
 #
 # MUTANT: a .patch (first line "# description", then a git diff) or an .env file (first line
 # "# description", then VAR=value lines set for the tests); default: every file of
 # validation/mutants/{bugs,holdout,harmless}. --fast stops each test run at the first failure
 # (the report then names only that test). --smoke is CI's check that this script works: the three
 # entries of validation/mutants/smoke.txt, each with its own test selection and expected outcome;
-# exit 1 if one differs. Without --smoke each entry's row replaces its old one in
-# results/mutation/rows.tsv (so a list can be run in parts), the report results/mutation.md is
-# rendered from all rows, and the exit status is 0 however many mutants survive.
+# exit 1 if one differs. Otherwise each entry's row replaces its old one in
+# results/mutation/rows.tsv as soon as it is measured (a list can be run in parts; --resume skips
+# entries already measured on the same source tree, a full row counting for --fast too), the
+# report results/mutation.md is rendered from all rows (--report: only that), and the exit status
+# is 0 however many mutants survive.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 
-fast=0 smoke=0 report=results/mutation.md
+fast=0 smoke=0 resume=0 report_only=0 report=results/mutation.md
 mutants=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --fast) fast=1 ;;
     --smoke) smoke=1 ;;
+    --resume) resume=1 ;;
+    --report) report_only=1 ;;
     -o) [ $# -ge 2 ] || { echo "mutation.sh: -o needs a file" >&2; exit 2; }; report=$2; shift ;;
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "mutation.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) mutants+=("$1") ;;
   esac
   shift
 done
+
+all=results/mutation/rows.tsv
+render_report() {
+  python3 scripts/mutation_report.py "$all" validation/mutants > "$report"
+  echo "mutation.sh: wrote $report" >&2
+}
+if [ "$report_only" = 1 ]; then
+  [ -s "$all" ] || { echo "mutation.sh: no rows in $all yet" >&2; exit 2; }
+  render_report
+  exit 0
+fi
+
+# The source tree the rows belong to: src, validation and the build files (not docs or scripts).
+source_id=$(git ls-tree HEAD src validation cmake CMakeLists.txt | git hash-object --stdin | cut -c1-10)
+git diff --quiet HEAD -- src validation cmake CMakeLists.txt || source_id="$source_id+changes"
+mode=full
+[ "$fast" = 1 ] && mode=fast
 
 # Test selection per entry: test.sh's (no known_failure, no long), or smoke.txt's own.
 default_tests=(-LE "known_failure|long")
@@ -107,10 +129,22 @@ run_tests() {
   fi
 }
 
+# record ROW: replaces the entry's row in $all (kept sorted by entry).
+record() {
+  mkdir -p "$(dirname "$all")"
+  touch "$all"
+  { awk -F'\t' -v name="${1%%$'\t'*}" '$1 != name' "$all"; printf '%s\n' "$1"; } |
+    sort -t$'\t' -k1,1 > "$all.new"
+  mv "$all.new" "$all"
+}
+# already_measured NAME: a row of this source tree in a mode that answers this run's question.
+already_measured() {
+  [ -f "$all" ] && awk -F'\t' -v name="$1" -v src="$source_id" -v mode="$mode" \
+    '$1 == name && $5 == src && ($6 == "full" || $6 == mode) { found = 1 } END { exit !found }' "$all"
+}
+
 rows=$(mktemp)
 failures=0
-revision=$(git rev-parse --short HEAD)
-git diff --quiet HEAD -- src validation || revision="$revision+changes"
 built_targets=()
 for m in "${mutants[@]}"; do
   name=${m#validation/mutants/}
@@ -119,6 +153,10 @@ for m in "${mutants[@]}"; do
   if [ -n "${selection[$m]:-}" ]; then tests=(-R "${selection[$m]}"); else tests=("${default_tests[@]}"); fi
   env_vars=()
   ran_any=""
+  if [ "$resume" = 1 ] && already_measured "$name"; then
+    echo "mutation.sh: $name: measured on this source already (--resume)" >&2
+    continue
+  fi
   start=$(date +%s)
   echo "mutation.sh: $name: $description" >&2
   outcome=""
@@ -156,11 +194,11 @@ for m in "${mutants[@]}"; do
     fi
     rm -f "$failed"
   fi
-  if [ "$fast" = 1 ] && [ "$outcome" != passed ]; then outcome="$outcome (first failure; --fast)"; fi
   restore
   seconds=$(( $(date +%s) - start ))
   echo "mutation.sh: $name: $outcome (${seconds} s)" >&2
-  printf '%s\t%s\t%s\t%s\t%s\n' "$name" "$description" "$outcome" "$seconds" "$revision" >> "$rows"
+  row=$(printf '%s\t%s\t%s\t%s\t%s\t%s' "$name" "$description" "$outcome" "$seconds" "$source_id" "$mode")
+  [ "$smoke" = 1 ] || record "$row"
   if [ "$smoke" = 1 ]; then
     want=${expect[$m]}
     if { [ "$want" = killed ] && { [ "$outcome" = passed ] || [ "$outcome" = "BUILD FAILED" ] || [ "$outcome" = "NO TESTS RAN" ]; }; } ||
@@ -180,12 +218,5 @@ if [ "$smoke" = 1 ]; then
   [ "$failures" = 0 ] && echo "mutation.sh: smoke passed (${#mutants[@]} entries as expected)"
   exit $(( failures > 0 ))
 fi
-mkdir -p results/mutation
-all=results/mutation/rows.tsv
-touch "$all"
-{ awk -F'\t' 'NR == FNR { fresh[$1] = 1; next } !($1 in fresh)' "$rows" "$all"; cat "$rows"; } |
-  sort -t$'\t' -k1,1 > "$all.new"
-mv "$all.new" "$all"
 rm -f "$rows" "$rows".*
-python3 scripts/mutation_report.py "$all" validation/mutants > "$report"
-echo "mutation.sh: wrote $report" >&2
+render_report

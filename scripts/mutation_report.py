@@ -2,89 +2,103 @@
 """Renders results/mutation.md from scripts/mutation.sh's rows (docs/validation.md#mutation-testing).
 
 usage: mutation_report.py ROWS.tsv MUTANT_DIR
-ROWS.tsv: name, description, outcome (failing tests, "passed", "BUILD FAILED" or "NO TESTS RAN"),
-seconds, revision. MUTANT_DIR/survivors.md gives a reason per surviving mutant as lines
-"- `set/file`: reason"."""
+ROWS.tsv columns: entry, description, outcome (the failing tests, "passed", "BUILD FAILED" or
+"NO TESTS RAN"), seconds, source tree id, mode (full: every failing test; fast: the run stopped at
+the first failure). MUTANT_DIR/survivors.md gives a reason per surviving entry as lines
+"- `set/file`: reason". Entries of MUTANT_DIR without a row are listed as not run."""
+import glob
+import os
 import re
 import sys
 
 SETS = [
-    ("bugs", "Bug mutants", "validation/mutants/bugs: the list, one plausible solver bug per module"),
+    ("bugs", "Bug mutants", "`validation/mutants/bugs/`: the list, plausible solver bugs covering every module"),
     ("holdout", "Holdout bugs",
-     "validation/mutants/holdout: plausible bugs written from the source alone, after the list and "
-     "without looking at the tests, and never used to add a check"),
+     "`validation/mutants/holdout/`: plausible bugs written after the list from the source alone, "
+     "without looking at the tests, and never used to add or change a check"),
     ("harmless", "Harmless changes",
-     "validation/mutants/harmless: changes a correct solver may make; every test must pass"),
+     "`validation/mutants/harmless/`: changes a correct solver may make; every test must pass"),
 ]
+INVALID = ("BUILD FAILED", "NO TESTS RAN")
+
+
+def is_killed(outcome):
+    return outcome not in ("passed",) + INVALID
 
 
 def main():
     rows_path, mutant_dir = sys.argv[1], sys.argv[2]
-    rows = []
+    rows = {}
     with open(rows_path) as f:
         for line in f:
             if line.strip():
-                name, description, outcome, seconds, revision = line.rstrip("\n").split("\t")
-                rows.append((name, description, outcome, int(seconds), revision))
+                name, description, outcome, seconds, source, mode = line.rstrip("\n").split("\t")
+                rows[name] = (description, outcome, int(seconds), source, mode)
     reasons = {}
-    try:
-        with open(f"{mutant_dir}/survivors.md") as f:
+    path = os.path.join(mutant_dir, "survivors.md")
+    if os.path.exists(path):
+        with open(path) as f:
             for line in f:
                 m = re.match(r"- `([^`]+)`: (.*)", line)
                 if m:
                     reasons[m.group(1)] = m.group(2)
-    except FileNotFoundError:
-        pass
 
+    entries = {key: sorted(os.path.relpath(p, mutant_dir)
+                           for p in glob.glob(os.path.join(mutant_dir, key, "*"))
+                           if p.endswith((".patch", ".env")))
+               for key, _, _ in SETS}
     out = ["# Mutation testing", "",
-           "Written by `scripts/mutation.sh` from `results/mutation/rows.tsv`; how to read it: "
-           "docs/validation.md#mutation-testing. Each entry is applied alone to the source, the "
-           "tree is rebuilt and the CI test selection runs (`ctest -LE \"known_failure|long\"`, "
-           "the sanitizer stage left out). Failing tests are listed in ctest's order.", ""]
-    revisions = sorted({r[4] for r in rows})
-    out.append(f"Source revision(s) of these rows: {', '.join(revisions)}. "
-               f"Total time {sum(r[3] for r in rows) / 3600:.2f} h.")
-    out.append("")
-    out += ["| set | entries | killed | survived | invalid (build failed / no tests) |",
-            "|---|---|---|---|---|"]
+           "Written by `scripts/mutation.sh` from `results/mutation/rows.tsv`; what it measures and "
+           "how to read it: docs/validation.md#mutation-testing. Each entry is applied alone, the tree "
+           "is rebuilt and the CI test selection runs (`ctest -LE \"known_failure|long\"`; the "
+           "sanitizer stage is not part of it). Mode `full` lists every failing test; `fast` stopped "
+           "at the first failure (unit tests, then the validation cases of seconds, then the "
+           "minute-scale ones), so it names only the first to fail, or two that failed together.", ""]
+    sources = sorted({r[3] for r in rows.values()})
+    out.append(f"Source trees of these rows (`git ls-tree HEAD src validation cmake CMakeLists.txt`, "
+               f"hashed): {', '.join(sources)}. Time of the rows: "
+               f"{sum(r[2] for r in rows.values()) / 3600:.2f} h on 2 cores.")
+    out += ["", "| set | entries | run | killed | survived | invalid (build failed / no tests) |",
+            "|---|---|---|---|---|---|"]
     for key, title, _ in SETS:
-        group = [r for r in rows if r[0].startswith(key + "/")]
-        if not group:
-            continue
-        killed = sum(1 for r in group if is_killed(r[2]))
-        invalid = sum(1 for r in group if r[2] in ("BUILD FAILED", "NO TESTS RAN"))
-        survived = len(group) - killed - invalid
-        valid = len(group) - invalid
+        run = [rows[n] for n in entries[key] if n in rows]
+        killed = sum(1 for r in run if is_killed(r[1]))
+        invalid = sum(1 for r in run if r[1] in INVALID)
+        valid = len(run) - invalid
         share = f" ({100 * killed / valid:.0f} %)" if valid else ""
-        out.append(f"| {title} | {len(group)} | {killed}{share} | {survived} | {invalid} |")
-    out.append("")
-    out.append("For harmless changes \"killed\" means a false alarm: every one should survive.")
-    out.append("")
+        out.append(f"| {title} | {len(entries[key])} | {len(run)} | {killed}{share} | "
+                   f"{valid - killed} | {invalid} |")
+    out += ["", "For harmless changes a kill is a false alarm: every one should survive.", ""]
 
     for key, title, blurb in SETS:
-        group = [r for r in rows if r[0].startswith(key + "/")]
-        if not group:
-            continue
         out += [f"## {title}", "", blurb + ".", "",
-                "| entry | change | failing tests | s |", "|---|---|---|---|"]
-        for name, description, outcome, seconds, _ in group:
-            shown = outcome if not is_killed(outcome) else ", ".join(
-                f"`{t}`" for t in outcome.split(" (first")[0].split())
+                "| entry | change | failing tests | mode | s |", "|---|---|---|---|---|"]
+        survivors = []
+        for name in entries[key]:
+            short = name.split("/", 1)[1]
+            if name not in rows:
+                with open(os.path.join(mutant_dir, name)) as f:
+                    description = f.readline()[2:].strip()
+                out.append(f"| `{short}` | {description} | not run yet | | |")
+                continue
+            description, outcome, seconds, _, mode = rows[name]
             if outcome == "passed":
-                shown = "SURVIVED" if key != "harmless" else "all passed"
-            out.append(f"| `{name.split('/', 1)[1]}` | {description} | {shown} | {seconds} |")
+                shown = "all passed" if key == "harmless" else "**SURVIVED**"
+                if key != "harmless":
+                    survivors.append(name)
+            elif outcome in INVALID:
+                shown = outcome
+            else:
+                shown = ", ".join(f"`{t}`" for t in outcome.split())
+                if key == "harmless":
+                    shown = "**FALSE ALARM**: " + shown
+            out.append(f"| `{short}` | {description} | {shown} | {mode} | {seconds} |")
         out.append("")
-        survivors = [r for r in group if r[2] == "passed" and key != "harmless"]
         if survivors:
             out += ["Survivors:", ""]
-            for name, *_ in survivors:
-                out.append(f"- `{name}`: {reasons.get(name, 'no reason recorded yet')}")
+            out += [f"- `{n}`: {reasons.get(n, 'no reason recorded yet')}" for n in survivors]
             out.append("")
     print("\n".join(out))
-
-
-def is_killed(outcome):
-    return outcome not in ("passed", "BUILD FAILED", "NO TESTS RAN")
 
 
 if __name__ == "__main__":
