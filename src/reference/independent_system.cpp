@@ -88,6 +88,7 @@ IndependentSystem build_independent_system(const IndependentInput& in) {
   out.density_kg_m3 = Vector::Zero(static_cast<Eigen::Index>(n));
   out.density_rate_kg_m3_s = Vector::Zero(static_cast<Eigen::Index>(n));
   out.density_rate_magnitude = Vector::Zero(static_cast<Eigen::Index>(n));
+  out.neighbour_count.assign(n, 0);
   std::vector<Triplet> g_entries, d_entries;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3& x = in.position_m[i];
@@ -99,6 +100,7 @@ IndependentSystem build_independent_system(const IndependentInput& in) {
       rho += m * cubic_spline_value(d, h);
       if (j == i) return;
       ++out.fluid_pairs;
+      ++out.neighbour_count[i];
       const Vec3 grad = cubic_spline_gradient_over_r(d, h) * r;  // grad_i W_ij
       rate += m * (v - in.velocity_m_s[j]).dot(grad);
       magnitude += std::abs(m * (v - in.velocity_m_s[j]).dot(grad));
@@ -110,6 +112,7 @@ IndependentSystem build_independent_system(const IndependentInput& in) {
     });
     walls.for_each_within(x, [&](std::size_t b, const Vec3& r, double d) {
       const double m = rho0 * out.boundary_volume_m3[b];
+      ++out.neighbour_count[i];
       rho += m * cubic_spline_value(d, h);
       const Vec3 grad = cubic_spline_gradient_over_r(d, h) * r;
       rate += m * v.dot(grad);

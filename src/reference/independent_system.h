@@ -29,6 +29,7 @@ struct IndependentSystem {
   Vector density_rate_magnitude;      // sum of |terms| of (D v)_i: the scale of its round-off
   std::vector<double> boundary_volume_m3;  // Psi_b = 1 / sum_k W_bk over boundary particles
   std::size_t fluid_pairs = 0;        // ordered pairs i != j within h
+  std::vector<int> neighbour_count;   // fluid j != i and boundary particles within h, per particle
 };
 
 IndependentSystem build_independent_system(const IndependentInput& input);

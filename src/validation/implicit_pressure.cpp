@@ -11,6 +11,7 @@
 #include "reference/direct_solve.h"
 #include "reference/independent_system.h"
 #include "sph/density_solve.h"
+#include "sph/divergence_solve.h"
 #include "sph/pressure_update.h"
 #include "validation/density_solve_capture.h"
 #include "validation/small_dam_break.h"
@@ -136,6 +137,75 @@ IterativeRun run_iterative(const CapturedDensitySolve& c, double tolerance_perce
 
 double relative_difference(const Vector& a, const Vector& b) { return (a - b).norm() / b.norm(); }
 
+// The divergence system (BK17 Algorithm 2) on the same state, all of it from the reference: errors
+// e_i = dt (D v)_i on particles with at least min_neighbors neighbours (zero elsewhere), the same
+// matrix, its own active set. The default divergence solve from q = 0 is judged by the reference's
+// measure of the velocities it leaves (docs/validation.md#independent-reference).
+void compare_divergence_with_independent_reference(const std::string& key,
+                                                   const CapturedDensitySolve& c, CaseResult& r) {
+  const std::size_t n = c.fluid.size();
+  const double rho0 = c.rest_density_kg_m3;
+  const sph::DivergenceSolveSettings defaults;
+  auto build = [&](std::span<const Vec3> velocity) {
+    return reference::build_independent_system(
+        {c.fluid.position_m, velocity, c.fluid.mass_kg, c.boundary_position_m, rho0, c.support_radius_m});
+  };
+  const reference::IndependentSystem system = build(c.fluid.velocity_m_s);
+  std::vector<char> eligible(n);
+  for (std::size_t i = 0; i < n; ++i) eligible[i] = system.neighbour_count[i] >= defaults.min_neighbors;
+  auto rate_error = [&](const reference::IndependentSystem& s) {
+    Vector e(static_cast<Eigen::Index>(n));
+    for (std::size_t i = 0; i < n; ++i) e[i] = eligible[i] ? c.dt_s * s.density_rate_kg_m3_s[i] : 0.0;
+    return e;
+  };
+  const Vector e0 = rate_error(system);
+  std::vector<char> start(n);
+  for (std::size_t i = 0; i < n; ++i) start[i] = e0[i] > 0;
+  reference::ComplementaritySettings loop;
+  loop.activation_error_kg_m3 = 1e-12 * rho0;
+  const reference::ComplementaritySolution solution =
+      reference::solve_complementarity(system.system, e0, c.dt_s, rho0, start, loop, &eligible);
+  const std::string name = key + ".divergence";
+  r.report(name + ".initial_error_percent", reference::average_compression_percent(e0, rho0),
+           "average compressive dt Drho/Dt of the captured velocities, % of rho0");
+  r.at_least(name + ".active_set_stable", solution.stable ? 1 : 0, 1,
+             "the reference's own active-set loop settles on the divergence system");
+  r.at_most(name + ".complementarity_residual_kg_m3", solution.complementarity_residual_kg_m3,
+            1e-10 * e0.norm() + 100 * kEps * rho0,
+            "max |e_i| where q_i > 0 and max(e_i, 0) elsewhere: the linear solve's 1e-10 residual plus "
+            "100 eps rho0 of round-off");
+
+  ParticleSet fluid = c.fluid;
+  std::fill(fluid.kappa_divergence.begin(), fluid.kappa_divergence.end(), 0.0);
+  sph::DivergenceSolveSettings settings;  // the default solve: 0.1 %, compression only
+  settings.warm_start_factor = 0;
+  sph::SolveScratch scratch;
+  const sph::SolveReport report =
+      sph::solve_divergence(fluid, c.pairs(), c.factor, c.dt_s, rho0, settings, scratch);
+  const Vector q = Eigen::Map<const Vector>(fluid.kappa_divergence.data(), static_cast<Eigen::Index>(n));
+  const reference::IndependentSystem after = build(fluid.velocity_m_s);
+  const Vector e = rate_error(after);
+  // Each term of the solver's rate carries its single-precision gradient (6e-8 relative): the
+  // bound of the two codes' difference, as for the density system.
+  double margin = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (eligible[i]) margin += 6e-8 * c.dt_s * after.density_rate_magnitude[i];
+  const double margin_percent = 100 * margin / static_cast<double>(n) / rho0;
+  const double measured = reference::average_compression_percent(e, rho0);
+  const std::string solve = name + ".compression_only";
+  r.report(solve + ".iterations", report.iterations, "DFSPH divergence solve from q = 0 at 0.1 %");
+  r.report(solve + ".converged", report.converged ? 1 : 0, "within max_iterations (100, the default)");
+  r.report(solve + ".independent_average_divergence_percent", measured,
+           "the average compressive dt Drho/Dt its velocities leave, measured by the reference");
+  r.at_most(solve + ".reported_vs_independent_error_percent", std::abs(measured - report.final_error_percent),
+            margin_percent,
+            "the divergence error the solver reports (stats.csv) against the reference's measure of "
+            "its result: within the bound of the two codes' difference");
+  r.report(solve + ".q_relative_difference", relative_difference(q, solution.q),
+           "against the reference's complementarity solution (not expected to agree: the "
+           "compression-only update never lowers a stiffness)");
+}
+
 // The independent reference (reference/independent_system.h): its own pairs, densities, rates and
 // active set. Checked: its complementarity solution is exact; the error the default
 // compression-only DFSPH solve (the one users run) reports is the one the reference measures on
@@ -210,6 +280,7 @@ void compare_with_independent_reference(const std::string& scene, const Captured
               "the error the solver reports (stats.csv) against the reference's measure of its result: "
               "within the bound of the two codes' difference");
   }
+  compare_divergence_with_independent_reference(key, c, r);
 }
 
 // Cross-check 3 and 4 on one captured step; rows of the tolerance table go to `csv`.
