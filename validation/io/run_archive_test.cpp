@@ -33,7 +33,9 @@ TEST(RunArchive, FramesStatsAndCheckpointRoundTrip) {
   RunArchive archive(dir, {"{\"description\": \"t\"}", "0.1.0", "HDF5 " + h5::library_version()});
   ParticleSet p = testing_support::sample_particles(500, 2, 11);
   std::map<long, Table> convergence{{3, Table{{"iteration", "density_error_percent"}, {{0, 1.0}, {1, 0.1}}}}};
+  std::vector<std::vector<Vec3>> positions_of_frame;
   for (int k = 0; k < 3; ++k) {
+    positions_of_frame.push_back(p.position_m);
     Checkpoint cp{p, 0.01 * k, 10L * k, k + 1, {{"dt_s", 1e-3 + k}}};
     archive.add_frame(0.01 * k, 10L * k, p, stats_with_rows(10 * k + 1), convergence, cp);
     p.position_m[0].x() += 1;
@@ -66,6 +68,8 @@ TEST(RunArchive, FramesStatsAndCheckpointRoundTrip) {
 
   const ParticleSet frame1 = read_frame(archive.path(), 1);
   EXPECT_EQ(frame1.position_m[0].x(), p.position_m[0].x() - 1);  // frame 1 was one increment earlier
+  // Every coordinate in its own dataset x, y, z (the sample's coordinates all differ).
+  EXPECT_EQ(frame1.position_m, positions_of_frame[1]);
   EXPECT_EQ(frame1.covariance_m2, p.covariance_m2);
 }
 
