@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 
 #include "core/interrupt.h"
 #include "io/case_reader.h"
@@ -19,11 +20,14 @@
 namespace gsph::sim {
 namespace {
 
-// The small dam break, coarsened (r = 1 cm), CFL time step (so the restored last dt matters),
-// a frame every 10 steps.
-output::RunCase short_dam_break(double end_time_s) {
+// The small dam break, coarsened (r = 1 cm), CFL time step, a frame every 10 steps. With the
+// case's max_dt_s = 2e-3 s the clamp sets every step of the first 0.1 s, so a restart that loses
+// the last dt (the CFL rule's v + dt a) is not seen; at 0.02 s the CFL rule sets every step after
+// the first.
+output::RunCase short_dam_break(double end_time_s, double max_dt_s = 2e-3) {
   return output::load_run_case(std::string(GSPH_SOURCE_DIR) + "/cases/small_dam_break.json",
                                {"fluid.particle_radius_m=0.01", "time.mode=cfl",
+                                "time.max_dt_s=" + std::to_string(max_dt_s),
                                 "time.end_time_s=" + std::to_string(end_time_s), "output.frame_interval_steps=10"});
 }
 
@@ -69,17 +73,24 @@ class Restart : public ::testing::Test {
   void TearDown() override { clear_interrupt(); }
 };
 
-TEST_F(Restart, ResumeAtAFrameIsBitwiseIdentical) {
+struct SplitRun {
+  double max_dt_s, split_s, end_s;
+};
+class ResumeAtAFrame : public Restart, public ::testing::WithParamInterface<SplitRun> {};
+
+TEST_P(ResumeAtAFrame, IsBitwiseIdentical) {
+  const SplitRun split_run = GetParam();
   const std::string whole_dir = fresh_dir("whole");
-  const output::RunCase whole_case = short_dam_break(0.1);
+  const output::RunCase whole_case = short_dam_break(split_run.end_s, split_run.max_dt_s);
   Simulation whole(whole_case.physics);
   run(whole, whole_case, whole_dir, false);
 
   const std::string dir = fresh_dir("split");
-  const output::RunCase first_case = short_dam_break(0.05);
+  const output::RunCase first_case = short_dam_break(split_run.split_s, split_run.max_dt_s);
   Simulation first(first_case.physics);
   run(first, first_case, dir, false);
-  const output::RunCase second_case = short_dam_break(0.1);
+  const double checkpoint_dt_s = first.last_step().dt_s;
+  const output::RunCase second_case = short_dam_break(split_run.end_s, split_run.max_dt_s);
   Simulation second(second_case.physics);
   const RunRecord record = run(second, second_case, dir, true);
 
@@ -92,7 +103,14 @@ TEST_F(Restart, ResumeAtAFrameIsBitwiseIdentical) {
   EXPECT_EQ(split.frame_times_s, reference.frame_times_s);
   EXPECT_EQ(split.frame_steps, reference.frame_steps);
   EXPECT_EQ(split.stats.rows, reference.stats.rows);
+  std::cout << "resumed at step " << first.step_count() << " (dt " << checkpoint_dt_s << " s, clamp "
+            << split_run.max_dt_s << " s)\n";
 }
+
+// At the clamp the restored state does not set the step; in the CFL regime it does.
+INSTANTIATE_TEST_SUITE_P(Restart, ResumeAtAFrame,
+                         ::testing::Values(SplitRun{2e-3, 0.05, 0.1}, SplitRun{0.02, 0.1, 0.15}),
+                         [](const auto& info) { return info.param.max_dt_s > 2e-3 ? "cfl_limited" : "clamped"; });
 
 TEST_F(Restart, InterruptBetweenFramesCheckpointsAndResumes) {
   const std::string whole_dir = fresh_dir("whole_for_interrupt");
