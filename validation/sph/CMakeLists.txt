@@ -6,5 +6,6 @@ gsph_add_test(boundary_hydrostatic_test LIBS gsph_sph SANITIZE)
 gsph_add_test(state_errors_test LIBS gsph_sph SANITIZE)
 gsph_add_test(shear_mode_lattice_rate_test LIBS gsph_validation SANITIZE)
 gsph_add_test(radius_filter_test LIBS gsph_sph SANITIZE)
+gsph_add_test(time_step_test LIBS gsph_sph SANITIZE)
 # The brute-force squared distances of radius_filter_test round every operation, as the filter does.
 set_source_files_properties(radius_filter_test.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
