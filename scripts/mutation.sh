@@ -119,9 +119,10 @@ run_tests() {
   shift
   log=$(mktemp)
   rm -f build/Testing/Temporary/LastTestsFailed.log
-  (cd build && env "${env_vars[@]}" ctest -j "$(nproc)" --timeout "$per_test_timeout" "$@" \
-     >"$log" 2>&1) || true
+  (cd build && env "${env_vars[@]}" ctest -j "$(nproc)" --timeout "$per_test_timeout" \
+     --output-on-failure "$@" >"$log" 2>&1) || true
   grep -q "tests passed" "$log" && ran_any=1
+  cat "$log" >> "$entry_log"
   rm -f "$log"
   if [ -s build/Testing/Temporary/LastTestsFailed.log ]; then
     cut -d: -f2- build/Testing/Temporary/LastTestsFailed.log | sed 's/  *#.*//' >> "$failed_file"
@@ -158,7 +159,11 @@ for m in "${mutants[@]}"; do
     continue
   fi
   start=$(date +%s)
-  echo "mutation.sh: $name: $description" >&2
+  # The entry's build and test output, for a look at why a test failed (not part of the report).
+  entry_log=build/mutation-logs/${name%.*}.log
+  mkdir -p "$(dirname "$entry_log")"
+  : > "$entry_log"
+  echo "mutation.sh: $name: $description (log: $entry_log)" >&2
   outcome=""
   case "$m" in
     *.patch)
