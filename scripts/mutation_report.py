@@ -55,8 +55,9 @@ def main():
            "at the first failure (unit tests, then the validation cases of seconds, then the "
            "minute-scale ones), so it names only the first to fail, or two that failed together.", ""]
     sources = sorted({r[3] for r in rows.values()})
-    out.append(f"Source trees of these rows (`git ls-tree HEAD src validation cmake CMakeLists.txt`, "
-               f"hashed): {', '.join(sources)}. Time of the rows: "
+    out.append(f"Source trees of these rows (column `source`: `git ls-tree HEAD src validation cmake "
+               f"CMakeLists.txt`, hashed): {', '.join(sources)}; a summary over rows of different trees "
+               f"mixes revisions of the suite. Time of the rows: "
                f"{sum(r[2] for r in rows.values()) / 3600:.2f} h on 2 cores.")
     out += ["", "| set | entries | run | killed | survived | invalid (build failed / no tests) |",
             "|---|---|---|---|---|---|"]
@@ -72,16 +73,16 @@ def main():
 
     for key, title, blurb in SETS:
         out += [f"## {title}", "", blurb + ".", "",
-                "| entry | change | failing tests | mode | s |", "|---|---|---|---|---|"]
+                "| entry | change | failing tests | mode | source | s |", "|---|---|---|---|---|---|"]
         survivors = []
         for name in entries[key]:
             short = name.split("/", 1)[1]
             if name not in rows:
                 with open(os.path.join(mutant_dir, name)) as f:
                     description = f.readline()[2:].strip()
-                out.append(f"| `{short}` | {description} | not run yet | | |")
+                out.append(f"| `{short}` | {description} | not run yet | | | |")
                 continue
-            description, outcome, seconds, _, mode = rows[name]
+            description, outcome, seconds, source, mode = rows[name]
             if outcome == "passed":
                 shown = "all passed" if key == "harmless" else "**SURVIVED**"
                 if key != "harmless":
@@ -92,7 +93,7 @@ def main():
                 shown = ", ".join(f"`{t}`" for t in outcome.split())
                 if key == "harmless":
                     shown = "**FALSE ALARM**: " + shown
-            out.append(f"| `{short}` | {description} | {shown} | {mode} | {seconds} |")
+            out.append(f"| `{short}` | {description} | {shown} | {mode} | {source} | {seconds} |")
         out.append("")
         if survivors:
             out += ["Survivors:", ""]
