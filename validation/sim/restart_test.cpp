@@ -80,12 +80,14 @@ class ResumeAtAFrame : public Restart, public ::testing::WithParamInterface<Spli
 
 TEST_P(ResumeAtAFrame, IsBitwiseIdentical) {
   const SplitRun split_run = GetParam();
-  const std::string whole_dir = fresh_dir("whole");
+  // Each instance has its own directories: ctest runs the instances at the same time.
+  const std::string suffix = split_run.max_dt_s > 2e-3 ? "_cfl_limited" : "_clamped";
+  const std::string whole_dir = fresh_dir("whole" + suffix);
   const output::RunCase whole_case = short_dam_break(split_run.end_s, split_run.max_dt_s);
   Simulation whole(whole_case.physics);
   run(whole, whole_case, whole_dir, false);
 
-  const std::string dir = fresh_dir("split");
+  const std::string dir = fresh_dir("split" + suffix);
   const output::RunCase first_case = short_dam_break(split_run.split_s, split_run.max_dt_s);
   Simulation first(first_case.physics);
   run(first, first_case, dir, false);
