@@ -59,6 +59,16 @@ def main():
                f"CMakeLists.txt`, hashed): {', '.join(sources)}; a summary over rows of different trees "
                f"mixes revisions of the suite. Time of the rows: "
                f"{sum(r[2] for r in rows.values()) / 3600:.2f} h on 2 cores.")
+    counts = {}
+    for r in rows.values():
+        counts[r[3]] = counts.get(r[3], 0) + 1
+    if len(counts) > 1:
+        main_source = max(counts, key=counts.get)
+        later = sorted(n for n, r in rows.items() if r[3] != main_source)
+        out.append("")
+        out.append(f"Most rows are of {main_source}; re-measured on another tree (after a check was added "
+                   f"or a test fixed): {', '.join('`' + n + '`' for n in later)}. Their earlier outcome is "
+                   f"in validation/mutants/survivors.md and docs/validation.md#mutation-testing.")
     out += ["", "| set | entries | run | killed | survived | invalid (build failed / no tests) |",
             "|---|---|---|---|---|---|"]
     for key, title, _ in SETS:
