@@ -19,7 +19,6 @@
 # is 0 however many mutants survive.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-root=$(pwd)
 
 fast=0 smoke=0 resume=0 report_only=0 report=results/mutation.md
 mutants=()
@@ -56,7 +55,9 @@ mode=full
 
 # Test selection per entry: test.sh's (no known_failure, no long), or smoke.txt's own.
 default_tests=(-LE "known_failure|long")
-per_test_timeout=${GSPH_MUTATION_TEST_TIMEOUT:-600}
+# A bug that slows a case down is killed by the timeout: about twice the slowest case's time in the
+# parallel run (SettledColumnDirect, 175 s).
+per_test_timeout=${GSPH_MUTATION_TEST_TIMEOUT:-400}
 # The validation cases that take minutes on 2 cores (ordering in --fast only; every case runs).
 slow_cases='SettledColumnDirect|FillingAblation|DamBreak|FluidCases\.Hydrostatic$|ViscousShearWave|RestingColumn'
 
@@ -96,6 +97,9 @@ for m in "${mutants[@]}"; do
 done
 
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+# ctest runs one test per core; one OpenMP thread each keeps the cores from being oversubscribed
+# (the CI selection: 216 s against 244 s). Other thread counts: the harmless entry threads-3.env.
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 bash scripts/deps.sh
 bash scripts/build.sh >/dev/null
 
@@ -103,8 +107,20 @@ applied=""
 restore() {
   if [ -n "$applied" ]; then git apply -R "$applied"; applied=""; fi
 }
+# The running ctest, in the background so that a signal is handled at once; on INT or TERM its
+# tests are stopped with it.
+tests_pid=""
+kill_tree() {  # kill_tree PID: the process and its descendants
+  local child
+  for child in $(pgrep -P "$1"); do kill_tree "$child"; done
+  kill "$1" 2>/dev/null || true
+}
+stop_tests() {
+  [ -z "$tests_pid" ] || kill_tree "$tests_pid"
+  tests_pid=""
+}
 trap 'restore' EXIT
-trap 'restore; exit 130' INT TERM
+trap 'stop_tests; restore; exit 130' INT TERM
 
 build() {  # build [TARGET]
   if [ -n "${1:-}" ]; then cmake --build build -j "$(nproc)" --target "$1"
@@ -119,8 +135,11 @@ run_tests() {
   shift
   log=$(mktemp)
   rm -f build/Testing/Temporary/LastTestsFailed.log
-  (cd build && env "${env_vars[@]}" ctest -j "$(nproc)" --timeout "$per_test_timeout" \
-     --output-on-failure "$@" >"$log" 2>&1) || true
+  (cd build && exec env "${env_vars[@]}" ctest -j "$(nproc)" --timeout "$per_test_timeout" \
+     --output-on-failure "$@" >"$log" 2>&1) &
+  tests_pid=$!
+  wait "$tests_pid" || true
+  tests_pid=""
   grep -q "tests passed" "$log" && ran_any=1
   cat "$log" >> "$entry_log"
   rm -f "$log"

@@ -4,6 +4,7 @@ add_library(gsph_reference
   direct_solve.cpp
   direct_density_solve.cpp
   direct_divergence_solve.cpp
+  factorization_workspace.cpp
   independent_system.cpp
 )
 target_link_libraries(gsph_reference PUBLIC gsph_sph SuiteSparse::all)

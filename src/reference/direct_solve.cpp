@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "core/errors.h"
+#include "reference/factorization_workspace.h"
 
 namespace gsph::reference {
 
@@ -53,6 +54,7 @@ DirectSolveResult solve_on_active_set(const DensitySystem& system, const Vector&
   GSPH_CHECK(active.size() == static_cast<std::size_t>(system.A.rows()), "one flag per particle");
   GSPH_CHECK(factorization != DirectFactorization::cholmod_llt || system.symmetric,
              "CHOLMOD factors G^T G, which is -A only for a symmetric system (is_symmetric_system)");
+  keep_factorization_workspace_in_heap();
   DirectSolveResult result;
   result.factorization = factorization;
   result.q = Vector::Zero(system.A.rows());

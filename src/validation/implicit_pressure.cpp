@@ -137,6 +137,31 @@ IterativeRun run_iterative(const CapturedDensitySolve& c, double tolerance_perce
 
 double relative_difference(const Vector& a, const Vector& b) { return (a - b).norm() / b.norm(); }
 
+// The reference's own active set: settled, and complementary to within the linear solve's 1e-10
+// residual plus 100 eps rho0 of round-off in the predicted error.
+void check_reference_active_set(const std::string& key, const reference::ComplementaritySolution& solution,
+                                const Vector& initial_error, double rho0, const std::string& system,
+                                CaseResult& r) {
+  r.at_least(key + ".active_set_stable", solution.stable ? 1 : 0, 1,
+             "the reference's own active-set loop settles on the " + system +
+                 " system (docs/validation.md#independent-reference)");
+  r.at_most(key + ".complementarity_residual_kg_m3", solution.complementarity_residual_kg_m3,
+            1e-10 * initial_error.norm() + 100 * kEps * rho0,
+            "max |e_i| where q_i > 0 and max(e_i, 0) elsewhere: the linear solve's 1e-10 residual plus "
+            "100 eps rho0 of round-off");
+}
+
+// The error a DFSPH solve reports (stats.csv) against the reference's measure of the velocities it
+// leaves, within the bound of the two codes' difference.
+void check_reported_error(const std::string& name, const std::string& measure, double measured,
+                          double reported, double margin_percent, CaseResult& r) {
+  r.report(name + ".independent_average_" + measure + "_percent", measured,
+           "the average " + measure + " its velocities leave, measured by the reference");
+  r.at_most(name + ".reported_vs_independent_error_percent", std::abs(measured - reported), margin_percent,
+            "the error the solver reports (stats.csv) against the reference's measure of its result: "
+            "within the bound of the two codes' difference");
+}
+
 // The divergence system (BK17 Algorithm 2) on the same state, all of it from the reference: errors
 // e_i = dt (D v)_i on particles with at least min_neighbors neighbours (zero elsewhere), the same
 // matrix, its own active set. The default divergence solve from q = 0 is judged by the reference's
@@ -168,12 +193,7 @@ void compare_divergence_with_independent_reference(const std::string& key,
   const std::string name = key + ".divergence";
   r.report(name + ".initial_error_percent", reference::average_compression_percent(e0, rho0),
            "average compressive dt Drho/Dt of the captured velocities, % of rho0");
-  r.at_least(name + ".active_set_stable", solution.stable ? 1 : 0, 1,
-             "the reference's own active-set loop settles on the divergence system");
-  r.at_most(name + ".complementarity_residual_kg_m3", solution.complementarity_residual_kg_m3,
-            1e-10 * e0.norm() + 100 * kEps * rho0,
-            "max |e_i| where q_i > 0 and max(e_i, 0) elsewhere: the linear solve's 1e-10 residual plus "
-            "100 eps rho0 of round-off");
+  check_reference_active_set(name, solution, e0, rho0, "divergence", r);
 
   ParticleSet fluid = c.fluid;
   std::fill(fluid.kappa_divergence.begin(), fluid.kappa_divergence.end(), 0.0);
@@ -195,12 +215,7 @@ void compare_divergence_with_independent_reference(const std::string& key,
   const std::string solve = name + ".compression_only";
   r.report(solve + ".iterations", report.iterations, "DFSPH divergence solve from q = 0 at 0.1 %");
   r.report(solve + ".converged", report.converged ? 1 : 0, "within max_iterations (100, the default)");
-  r.report(solve + ".independent_average_divergence_percent", measured,
-           "the average compressive dt Drho/Dt its velocities leave, measured by the reference");
-  r.at_most(solve + ".reported_vs_independent_error_percent", std::abs(measured - report.final_error_percent),
-            margin_percent,
-            "the divergence error the solver reports (stats.csv) against the reference's measure of "
-            "its result: within the bound of the two codes' difference");
+  check_reported_error(solve, "divergence", measured, report.final_error_percent, margin_percent, r);
   r.report(solve + ".q_relative_difference", relative_difference(q, solution.q),
            "against the reference's complementarity solution (not expected to agree: the "
            "compression-only update never lowers a stiffness)");
@@ -234,14 +249,9 @@ void compare_with_independent_reference(const std::string& scene, const Captured
   const reference::ComplementaritySolution solution =
       reference::solve_complementarity(system.system, e0, c.dt_s, rho0, start, loop);
   const std::string key = scene + ".independent";
-  r.at_least(key + ".active_set_stable", solution.stable ? 1 : 0, 1,
-             "the reference's own active-set loop settles (docs/validation.md#independent-reference)");
+  check_reference_active_set(key, solution, e0, rho0, "density", r);
   r.report(key + ".active_set_iterations", solution.iterations, "factorisations, from the compressed particles");
   r.report(key + ".active_particles", static_cast<double>(solution.active_particles), "q > 0");
-  r.at_most(key + ".complementarity_residual_kg_m3", solution.complementarity_residual_kg_m3,
-            1e-10 * e0.norm() + 100 * kEps * rho0,
-            "max |e_i| where q_i > 0 and max(e_i, 0) elsewhere: the linear solve's 1e-10 residual plus "
-            "100 eps rho0 of round-off in rho*");
   r.report(key + ".q_vs_solver_direct_relative_difference", relative_difference(solution.q, direct_q),
            "the same problem from the solver's pair tables (single-precision gradients) and its active set");
 
@@ -273,12 +283,7 @@ void compare_with_independent_reference(const std::string& scene, const Captured
     const double margin_percent = 100 * margin / static_cast<double>(n) / rho0;
     const double measured = reference::average_compression_percent(e, rho0);
     r.report(name + ".converged", report.converged ? 1 : 0, "within max_iterations (100, the default)");
-    r.report(name + ".independent_average_compression_percent", measured,
-             "the average compression its velocities leave, measured by the reference");
-    r.at_most(name + ".reported_vs_independent_error_percent", std::abs(measured - report.final_error_percent),
-              margin_percent,
-              "the error the solver reports (stats.csv) against the reference's measure of its result: "
-              "within the bound of the two codes' difference");
+    check_reported_error(name, "compression", measured, report.final_error_percent, margin_percent, r);
   }
   compare_divergence_with_independent_reference(key, c, r);
 }
