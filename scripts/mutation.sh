@@ -97,11 +97,12 @@ for m in "${mutants[@]}"; do
 done
 
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+cores=$(env -u OMP_NUM_THREADS nproc)  # nproc reports OMP_NUM_THREADS when it is set
+bash scripts/deps.sh
+env -u OMP_NUM_THREADS bash scripts/build.sh >/dev/null
 # ctest runs one test per core; one OpenMP thread each keeps the cores from being oversubscribed
 # (the CI selection: 216 s against 244 s). Other thread counts: the harmless entry threads-3.env.
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
-bash scripts/deps.sh
-bash scripts/build.sh >/dev/null
 
 applied=""
 restore() {
@@ -123,8 +124,8 @@ trap 'restore' EXIT
 trap 'stop_tests; restore; exit 130' INT TERM
 
 build() {  # build [TARGET]
-  if [ -n "${1:-}" ]; then cmake --build build -j "$(nproc)" --target "$1"
-  else cmake --build build -j "$(nproc)"; fi
+  if [ -n "${1:-}" ]; then cmake --build build -j "$cores" --target "$1"
+  else cmake --build build -j "$cores"; fi
 }
 
 # run_tests FAILED-FILE CTEST-ARGS...: runs ctest with the entry's variables, appends the names of
@@ -135,7 +136,7 @@ run_tests() {
   shift
   log=$(mktemp)
   rm -f build/Testing/Temporary/LastTestsFailed.log
-  (cd build && exec env "${env_vars[@]}" ctest -j "$(nproc)" --timeout "$per_test_timeout" \
+  (cd build && exec env "${env_vars[@]}" ctest -j "$cores" --timeout "$per_test_timeout" \
      --output-on-failure "$@" >"$log" 2>&1) &
   tests_pid=$!
   wait "$tests_pid" || true
