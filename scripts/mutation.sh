@@ -56,7 +56,7 @@ mode=full
 # Test selection per entry: test.sh's (no known_failure, no long), or smoke.txt's own.
 default_tests=(-LE "known_failure|long")
 # A bug that slows a case down is killed by the timeout: about twice the slowest case's time in the
-# parallel run (SettledColumnDirect, 175 s).
+# parallel run (SettledColumnDirect, 142-175 s).
 per_test_timeout=${GSPH_MUTATION_TEST_TIMEOUT:-400}
 # The validation cases that take minutes on 2 cores (ordering in --fast only; every case runs).
 slow_cases='SettledColumnDirect|FillingAblation|DamBreak|FluidCases\.Hydrostatic$|ViscousShearWave|RestingColumn'
@@ -100,8 +100,8 @@ export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 cores=$(env -u OMP_NUM_THREADS nproc)  # nproc reports OMP_NUM_THREADS when it is set
 bash scripts/deps.sh
 env -u OMP_NUM_THREADS bash scripts/build.sh >/dev/null
-# ctest runs one test per core; one OpenMP thread each keeps the cores from being oversubscribed
-# (the CI selection: 216 s against 244 s). Other thread counts: the harmless entry threads-3.env.
+# ctest runs one test per core; one OpenMP thread each keeps the cores from being oversubscribed.
+# Other thread counts: the harmless entry threads-3.env.
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 
 applied=""
