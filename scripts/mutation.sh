@@ -14,7 +14,8 @@
 # entries of validation/mutants/smoke.txt, each with its own test selection and expected outcome;
 # exit 1 if one differs. Otherwise each entry's row replaces its old one in
 # results/mutation/rows.tsv as soon as it is measured (a list can be run in parts; --resume skips
-# entries already measured on the same source tree, a full row counting for --fast too), the
+# entries already measured on the same source tree: a full row counts for --fast too, a passing
+# --fast row for a full run, as every test ran), the
 # report results/mutation.md is rendered from all rows (--report: only that), and the exit status
 # is 0 however many mutants survive.
 set -euo pipefail
@@ -29,7 +30,7 @@ while [ $# -gt 0 ]; do
     --resume) resume=1 ;;
     --report) report_only=1 ;;
     -o) [ $# -ge 2 ] || { echo "mutation.sh: -o needs a file" >&2; exit 2; }; report=$2; shift ;;
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "mutation.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) mutants+=("$1") ;;
   esac
@@ -158,10 +159,12 @@ record() {
     sort -t$'\t' -k1,1 > "$all.new"
   mv "$all.new" "$all"
 }
-# already_measured NAME: a row of this source tree in a mode that answers this run's question.
+# already_measured NAME: a row of this source tree in a mode that answers this run's question
+# (a fast row that passed ran every test, as a full one does).
 already_measured() {
   [ -f "$all" ] && awk -F'\t' -v name="$1" -v src="$source_id" -v mode="$mode" \
-    '$1 == name && $5 == src && ($6 == "full" || $6 == mode) { found = 1 } END { exit !found }' "$all"
+    '$1 == name && $5 == src && ($6 == "full" || $6 == mode || $3 == "passed") { found = 1 }
+     END { exit !found }' "$all"
 }
 
 rows=$(mktemp)

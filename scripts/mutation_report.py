@@ -53,7 +53,8 @@ def main():
            "is rebuilt and the CI test selection runs (`ctest -LE \"known_failure|long\"`; the "
            "sanitizer stage is not part of it). Mode `full` lists every failing test; `fast` stopped "
            "at the first failure (unit tests, then the validation cases of seconds, then the "
-           "minute-scale ones), so it names only the first to fail, or two that failed together.", ""]
+           "minute-scale ones), so it names only the first to fail, or two that failed together; a "
+           "`fast` row that passed ran every test, as a `full` one does.", ""]
     sources = sorted({r[3] for r in rows.values()})
     out.append(f"Source trees of these rows (column `source`: `git ls-tree HEAD src validation cmake "
                f"CMakeLists.txt`, hashed): {', '.join(sources)}; a summary over rows of different trees "
