@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <string>
 
 #include "core/interrupt.h"
 #include "io/case_reader.h"
@@ -74,6 +75,7 @@ class Restart : public ::testing::Test {
 };
 
 struct SplitRun {
+  const char* name;  // the test's name and its directories' suffix
   double max_dt_s, split_s, end_s;
 };
 class ResumeAtAFrame : public Restart, public ::testing::WithParamInterface<SplitRun> {};
@@ -81,7 +83,7 @@ class ResumeAtAFrame : public Restart, public ::testing::WithParamInterface<Spli
 TEST_P(ResumeAtAFrame, IsBitwiseIdentical) {
   const SplitRun split_run = GetParam();
   // Each instance has its own directories: ctest runs the instances at the same time.
-  const std::string suffix = split_run.max_dt_s > 2e-3 ? "_cfl_limited" : "_clamped";
+  const std::string suffix = std::string("_") + split_run.name;
   const std::string whole_dir = fresh_dir("whole" + suffix);
   const output::RunCase whole_case = short_dam_break(split_run.end_s, split_run.max_dt_s);
   Simulation whole(whole_case.physics);
@@ -111,8 +113,9 @@ TEST_P(ResumeAtAFrame, IsBitwiseIdentical) {
 
 // At the clamp the restored state does not set the step; in the CFL regime it does.
 INSTANTIATE_TEST_SUITE_P(Restart, ResumeAtAFrame,
-                         ::testing::Values(SplitRun{2e-3, 0.05, 0.1}, SplitRun{0.02, 0.1, 0.15}),
-                         [](const auto& info) { return info.param.max_dt_s > 2e-3 ? "cfl_limited" : "clamped"; });
+                         ::testing::Values(SplitRun{"clamped", 2e-3, 0.05, 0.1},
+                                           SplitRun{"cfl_limited", 0.02, 0.1, 0.15}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST_F(Restart, InterruptBetweenFramesCheckpointsAndResumes) {
   const std::string whole_dir = fresh_dir("whole_for_interrupt");
