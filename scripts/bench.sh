@@ -11,6 +11,8 @@
 #   N        runs per case (default 3); min and median are reported
 #   --set    passed on to every `gsph run` (e.g. covariance.enabled=false) and noted in the report
 #   --report-only  rewrites the report from the records of earlier runs (runs/bench/records.jsonl)
+#   --full   the committed table's cases: 7k, 59k and 118k with and without the covariance update,
+#            59k on one thread, 1M (0.05 s) and 2M (0.01 s) once each, and the default case
 # OpenMP threads sleep at barriers (OMP_WAIT_POLICY=passive unless set): on a shared machine the
 # default spinning keeps a core busy while the other thread waits for its time slice (measured on
 # the 59k scene under load 4-6 on 2 cores: 250-290 ms per step spinning, 86-92 ms passive).
@@ -33,7 +35,14 @@ while [ $# -gt 0 ]; do
     --set) overrides+=(--set "$2"); shift 2 ;;
     --no-build) build=0; shift ;;
     --report-only) report_only="$2"; build=0; shift 2 ;;
-    -h|--help) sed -n 2,12p "$0"; exit 0 ;;
+    --full)
+      for size in 7k 59k 118k; do cases+=("cases/bench/dam_break_$size.json" "cases/bench/dam_break_$size.json@covariance"); done
+      cases+=(cases/bench/dam_break_59k.json@threads=1 cases/bench/dam_break_59k.json@covariance,threads=1
+              cases/bench/dam_break_1m.json@0.05,repeat=1 cases/bench/dam_break_1m.json@covariance,0.05,repeat=1
+              cases/bench/dam_break_2m.json@0.01,repeat=1 cases/bench/dam_break_2m.json@covariance,0.01,repeat=1
+              cases/default.json)
+      shift ;;
+    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
     -*) echo "bench.sh: unknown option $1" >&2; exit 2 ;;
     *) cases+=("$1"); shift ;;
   esac
@@ -235,15 +244,17 @@ out.append("")
 out.append("## Reference figures (measured separately, SPlisHSPlasH 2.16)")
 out.append("")
 out.append("Single precision, AVX2, OpenMP, 2 cores, the same scene simulated for 1 s ("
-           "not re-measured by this script). Rates in parentheses are derived here from "
+           "not re-measured by this script; the reference's particle volume is 0.8 (2r)^3, as the bench "
+           "cases set it, docs/findings/data/README.md). Rates in parentheses are derived here from "
            "the particle count and ms per step.")
 out.append("")
 out.append("| particles | boundary | steps | ms per step | M particle-steps/s | wall s per simulated s | "
            "density it./step | divergence it./step | memory per fluid particle |")
 out.append("|---|---|---|---|---|---|---|---|---|")
 out.append("| 6,859 | volume maps | | 11-12 | (0.57-0.62) | | | | |")
-out.append("| 59,319 | volume maps | 473 | 86-107 | 0.55-0.69 | 41-51 | 4.9 | 2.1 | about 1.1 kB |")
-out.append("| 59,319 | Akinci particles (177k) | | 132 | 0.45 | | | | |")
+out.append("| 59,319 | volume maps | 471-473 | 80-107 | 0.55-0.74 | 38-51 | 4.9 | 2.1 | about 1.1 kB |")
+out.append("| 59,319 | Akinci particles (177k, Poisson-disk sampling) | 468-469 | 96-132 | 0.45-0.62 | 45-53 | 4.5 | 2.1 | |")
+out.append("| 59,319 | Akinci particles (129k, regular sampling) | 498 | 95 | (0.62) | 47 | 4.3 | 2.0 | |")
 out.append("| 117,649 | volume maps | | 236 | (0.50) | | | | |")
 out.append("")
 out.append("Reference breakdown at 59k: neighbour search 40-49 % of the step, density solve 22-27 %, "

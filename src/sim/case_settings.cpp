@@ -83,6 +83,8 @@ double support_radius_m(const FluidSettings& fluid) {
   return lattice_fluid(fluid).support_radius_m();
 }
 
-double particle_mass_kg(const FluidSettings& fluid) { return lattice_fluid(fluid).particle_mass_kg(); }
+double particle_mass_kg(const FluidSettings& fluid) {
+  return fluid.particle_volume_factor * lattice_fluid(fluid).particle_mass_kg();
+}
 
 }  // namespace gsph::sim

@@ -29,6 +29,10 @@ struct FluidSettings {
   sph::KernelType kernel = sph::KernelType::cubic_spline;  // SPlisHSPlasH's default kernel
   double support_radius_factor = 4;        // h = 4 r (SPlisHSPlasH, docs/design.md#lattice)
   double xsph_factor = 0;                  // XSPH epsilon; 0 = off
+  // Particle volume V = factor (2r)^3, mass rho0 V. At 1 a lattice of spacing 2r starts at rho0.
+  // SPlisHSPlasH uses 0.8 (FluidModel.cpp): its block then starts at 0.8 rho0 and holds 0.8 of
+  // the water; the bench cases set it to compare with that code (docs/findings/performance.md).
+  double particle_volume_factor = 1;
 };
 
 template <class V>
@@ -39,6 +43,8 @@ void visit_fields(V& v, FluidSettings& s) {
   v.choice("kernel", s.kernel, sph::kKernelNames, "SPH kernel");
   v.number("support_radius_factor", s.support_radius_factor, Range::closed(2, 8), "h / r");
   v.number("xsph_factor", s.xsph_factor, Range::closed(0, 1), "XSPH epsilon");
+  v.number("particle_volume_factor", s.particle_volume_factor, Range::open_closed(0, 1),
+           "particle volume / (2r)^3");
 }
 
 // A box of fluid filled with a cubic lattice of spacing 2r, the first particle r inside the min
@@ -141,8 +147,8 @@ CaseSettings read_case(const nlohmann::json& root, const std::string& file);
 // The relations a single field cannot check (min < max, blocks inside the container, ...).
 void check_case(const CaseSettings& settings, const std::string& file);
 
-// The support radius h = support_radius_factor * r and the particle mass rho0 (2r)^3
-// (gaussian::LatticeFluid, via sim::lattice_fluid).
+// The support radius h = support_radius_factor * r and the particle mass
+// particle_volume_factor * rho0 (2r)^3 (gaussian::LatticeFluid, via sim::lattice_fluid).
 double support_radius_m(const FluidSettings& fluid);
 double particle_mass_kg(const FluidSettings& fluid);
 

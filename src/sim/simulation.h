@@ -75,7 +75,8 @@ class Simulation {
  public:
   // Fluid from the case's fluid blocks.
   explicit Simulation(const CaseSettings& settings);
-  // Fluid given (e.g. the Gaussians of a scene): masses are set to rho0 (2r)^3, densities to rho0.
+  // Fluid given (e.g. the Gaussians of a scene): masses are set to sim::particle_mass_kg, densities
+  // to rho0.
   Simulation(const CaseSettings& settings, ParticleSet fluid);
 
   // One step (BK17 Algorithm 1): non-pressure forces, time step, velocity prediction, density solve,

@@ -7,6 +7,7 @@
 #include "core/errors.h"
 #include "io/case_reader.h"
 #include "sim/initial_state.h"
+#include "sim/simulation.h"
 #include "validation/case_files.h"
 
 namespace gsph::sim {
@@ -50,6 +51,41 @@ TEST(CaseSettings, UnknownKeyAndBadValuesAreInputErrors) {
       {"fluid_blocks", {{{"min_m", {0.5, 0.5, 0.5}}, {"max_m", {1.5, 0.9, 0.9}}}}}};
   EXPECT_NE(error_of(outside).find("fluid_blocks[0]"), std::string::npos);
   EXPECT_NE(error_of(nlohmann::json::array()).find("JSON object"), std::string::npos);
+}
+
+// The density a particle in the middle of a 10^3 lattice starts at, and its mass.
+struct Start {
+  double mass_kg, density_kg_m3;
+};
+Start lattice_start(double volume_factor) {
+  const nlohmann::json root = {
+      {"fluid", {{"particle_radius_m", 0.01}, {"particle_volume_factor", volume_factor}}},
+      {"fluid_blocks", {{{"min_m", {0, 0, 0}}, {"max_m", {0.2, 0.2, 0.2}}}}}};
+  Simulation simulation(read_case(root, "test.json"));
+  simulation.compute_current_geometry();
+  const ParticleSet& fluid = simulation.fluid();
+  Index middle = 0;  // nearest to the block's centre
+  for (std::size_t i = 0; i < fluid.size(); ++i)
+    if ((fluid.position_m[i] - Vec3::Constant(0.1)).norm() <
+        (fluid.position_m[middle] - Vec3::Constant(0.1)).norm())
+      middle = static_cast<Index>(i);
+  return {fluid.mass_kg[middle], fluid.density_kg_m3[middle]};
+}
+
+// The reference implementation's particle volume 0.8 (2r)^3 (fluid.particle_volume_factor): a
+// lattice of spacing 2r starts at 0.8 rho0. The summation density of the lattice is rho0 to the
+// lattice sum of W (2r)^3 at h = 4r, 1 - 2.8e-5 (docs/validation.md#kernel-moments): 1e-4.
+TEST(CaseSettings, ParticleVolumeFactorScalesTheMassAndTheStartingDensity) {
+  const double rho0 = 1000, spacing = 2 * 0.01;
+  const Start full = lattice_start(1.0);
+  // The default is bitwise the factor-free mass, rho0 (2r)^3 in gaussian::LatticeFluid's order.
+  EXPECT_EQ(full.mass_kg, rho0 * spacing * spacing * spacing);
+  EXPECT_NEAR(full.density_kg_m3 / rho0, 1.0, 1e-4);
+  const Start reference = lattice_start(0.8);
+  EXPECT_DOUBLE_EQ(reference.mass_kg, 0.8 * rho0 * spacing * spacing * spacing);
+  EXPECT_NEAR(reference.density_kg_m3 / rho0, 0.8, 1e-4);
+  EXPECT_NE(error_of({{"fluid", {{"particle_volume_factor", 1.2}}}}).find("particle_volume_factor"),
+            std::string::npos);
 }
 
 }  // namespace
