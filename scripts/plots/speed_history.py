@@ -62,8 +62,8 @@ def main(argv):
               transform=on_right, ha="right", va="bottom", fontsize=8)
     axes.set_xlabel("simulated time (s)")
     axes.set_ylabel("largest particle speed (m/s)")
-    axes.set_title("Bench dam break (H = 1 m): largest speed per step")
-    axes.legend(fontsize=8, loc="upper left")
+    axes.set_title("Bench dam break (H = 1 m; our runs at the particle volume 0.8 (2r)^3 unless named):\nlargest speed per step", fontsize=10)
+    axes.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2)
     save(figure, out_prefix + ".png")
     table = ["| run | code | simulated s | steps | peak max speed (m/s) | time-mean of the max speed (m/s) "
              f"| steps above {FREE_FALL_M_S:.2f} m/s | steps above {RITTER_FRONT_M_S:.2f} m/s |",
