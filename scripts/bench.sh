@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Times whole runs of the performance scenes (cases/bench/*.json, the reference implementation's
 # dam break) and writes results/performance.md beside the reference figures of that scene.
-# Usage: scripts/bench.sh [CASE.json[@SPEC]...] [--end-time T] [--repeat N] [--set key=value]... [--no-build]
+# Usage: scripts/bench.sh [--full | CASE.json[@SPEC]...] [--end-time T] [--repeat N] [--set key=value]... [--no-build]
 #        scripts/bench.sh --report-only RECORDS.jsonl [--end-time T] [--set key=value]...
 #   CASE     default: cases/bench/dam_break_{7k,59k,118k}.json
 #   SPEC     comma-separated, per case: T (simulated seconds), covariance (run it with the
@@ -42,7 +42,7 @@ while [ $# -gt 0 ]; do
               cases/bench/dam_break_2m.json@0.01,repeat=1 cases/bench/dam_break_2m.json@covariance,0.01,repeat=1
               cases/default.json)
       shift ;;
-    -h|--help) sed -n 2,14p "$0"; exit 0 ;;
+    -h|--help) sed -n 2,15p "$0"; exit 0 ;;
     -*) echo "bench.sh: unknown option $1" >&2; exit 2 ;;
     *) cases+=("$1"); shift ;;
   esac
@@ -253,8 +253,8 @@ out.append("| particles | boundary | steps | ms per step | M particle-steps/s | 
 out.append("|---|---|---|---|---|---|---|---|---|")
 out.append("| 6,859 | volume maps | | 11-12 | (0.57-0.62) | | | | |")
 out.append("| 59,319 | volume maps | 471-473 | 80-107 | 0.55-0.74 | 38-51 | 4.9 | 2.1 | about 1.1 kB |")
-out.append("| 59,319 | Akinci particles (177k, Poisson-disk sampling) | 468-469 | 96-132 | 0.45-0.62 | 45-53 | 4.5 | 2.1 | |")
-out.append("| 59,319 | Akinci particles (129k, regular sampling) | 498 | 95 | (0.62) | 47 | 4.3 | 2.0 | |")
+out.append("| 59,319 | Akinci particles (177k, Poisson-disk sampling) | 468-469 | 96-113 (132 in an earlier run) | 0.52-0.62 (0.45) | 45-53 | 4.5 | 2.1 | |")
+out.append("| 59,319 | Akinci particles (129k, regular sampling) | 498 | 95 | (0.62) | 47 | 4.2 | 2.0 | |")
 out.append("| 117,649 | volume maps | | 236 | (0.50) | | | | |")
 out.append("")
 out.append("Reference breakdown at 59k: neighbour search 40-49 % of the step, density solve 22-27 %, "

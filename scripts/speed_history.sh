@@ -8,6 +8,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+case "${1:-}" in
+  ""|--no-build) [ $# -le 1 ] || { echo "speed_history.sh: one optional argument, --no-build" >&2; exit 2; } ;;
+  *) echo "speed_history.sh: unknown argument $1 (usage: scripts/speed_history.sh [--no-build])" >&2; exit 2 ;;
+esac
 if [ "${1:-}" != "--no-build" ]; then
   bash scripts/deps.sh
   bash scripts/build.sh

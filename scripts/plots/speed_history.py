@@ -20,6 +20,8 @@ def history(path, reference):
     """(end times of the steps, step sizes, largest speed after each step) of one run."""
     names = ("t_s", "dt_s", "vmax_m_s") if reference else ("time_s", "dt_s", "max_speed_m_s")
     columns = read_columns(path, names)
+    if not columns[names[0]]:
+        sys.exit(f"speed_history.py: {path} has no steps")
     return [columns[name] for name in names]
 
 

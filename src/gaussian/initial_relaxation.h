@@ -45,7 +45,9 @@ struct RelaxationReport {
 
 // Moves positions (velocities end at zero if velocity_damping = 1); sets the lattice mass
 // rho0 (2r)^3 and density to the last computed SPH density. `fluid` is the simulation's (the
-// case's "fluid" section), so the relaxed set is at rest for the fluid that will run. Covariances are left as they are. Deterministic.
+// case's "fluid" section), so the relaxed set is at rest for the fluid that will run, unless
+// that run sets fluid.particle_volume_factor below 1 (its masses are then smaller than these).
+// Covariances are left as they are. Deterministic.
 RelaxationReport relax_particles(ParticleSet& particles, const RelaxationSettings& settings,
                                  const LatticeFluid& fluid);
 

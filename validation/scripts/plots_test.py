@@ -2,7 +2,8 @@
 """Pins the figure scripts of scripts/plots/ on synthetic report files with known content: each
 writes a PNG that is larger than a thumbnail and not blank, the tables carry the input's values,
 the fitted convergence orders and the replayed frame times are the exact ones, and a partial report
-directory is plotted without failing; scripts/compare.sh refuses a bad command line before it
+directory is plotted without failing, the speed-history table weights its mean by the step;
+scripts/compare.sh refuses a bad command line before it
 builds anything, and scripts/bench.sh a bad case spec before it runs one.
 Usage: plots_test.py SCRIPTS_DIR  (the repository's scripts/)"""
 import csv
@@ -223,6 +224,21 @@ class Plots(unittest.TestCase):
         self.assertEqual(sorted(os.listdir(out)), ["refinement_x.png"])
         self.assert_picture(os.path.join(out, "refinement_x.png"))
         self.assertIn("refinement_x.png", stdout)
+
+    def test_speed_history_table_weights_the_mean_by_the_step_and_reads_both_formats(self):
+        ours = os.path.join(self.dir, "ours.csv")
+        write(ours, "step,time_s,dt_s,max_speed_m_s\n1,0.1,0.1,1\n2,0.2,0.1,5\n3,0.3,0.1,7\n4,0.4,0.1,3\n")
+        reference = os.path.join(self.dir, "ref.csv")
+        write(reference, "step,t_s,dt_s,vmax_m_s\n1,0.25,0.25,2\n2,1.0,0.75,8\n")
+        prefix = os.path.join(self.dir, "speed")
+        run_script("speed_history.py", prefix, "a run=" + ours, "--reference", "ref=" + reference)
+        self.assert_picture(prefix + ".png")
+        with open(prefix + ".md") as handle:
+            rows = [line for line in handle.read().splitlines() if line.startswith("| a run") or line.startswith("| ref")]
+        # ours: steps of 0.1 s, mean (1+5+7+3)/4; the reference: (2*0.25 + 8*0.75) / 1, not (2+8)/2.
+        self.assertEqual(rows[0], "| a run | this code | 0.400 | 4 | 7.00 at 0.300 s | 4.00 | 2 | 1 |")
+        self.assertEqual(rows[1], "| ref | SPlisHSPlasH 2.16, measured separately | 1.000 | 2 | 8.00 at 1.000 s "
+                                  "| 6.50 | 1 | 1 |")
 
     def test_compare_script_refuses_a_bad_revision_before_building(self):
         script = os.path.join(SCRIPTS, "compare.sh")
