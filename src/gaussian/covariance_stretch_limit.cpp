@@ -41,23 +41,33 @@ Principal principal_of(const Mat3& sigma) {
   return p;
 }
 
-// Sylvester's criterion on a symmetric matrix: positive definite iff its leading minors are.
-bool positive_definite(const Mat3& m) {
-  return m(0, 0) > 0 && m(0, 0) * m(1, 1) - m(0, 1) * m(0, 1) > 0 && m.determinant() > 0;
+// Sylvester's criterion: sign (Sigma - shift I), sign = +-1, is positive definite iff its leading
+// minors are. Written out: at -O2 the Eigen expression for the shifted matrix stayed a call.
+bool shifted_positive_definite(const Mat3& sigma, double shift, double sign) {
+  const double m00 = sign * (sigma(0, 0) - shift), m11 = sign * (sigma(1, 1) - shift);
+  const double m22 = sign * (sigma(2, 2) - shift);
+  const double m01 = sign * sigma(0, 1), m02 = sign * sigma(0, 2), m12 = sign * sigma(1, 2);
+  const double det = m00 * (m11 * m22 - m12 * m12) - m01 * (m01 * m22 - m12 * m02) + m02 * (m01 * m12 - m11 * m02);
+  return m00 > 0 && m00 * m11 - m01 * m01 > 0 && det > 0;
 }
 
 // lambda_max <= q + 2p, q = tr / 3, p^2 = |Sigma - q I|_F^2 / 6 (Smith 1961); equality when the two
 // smaller eigenvalues coincide.
 double smith_upper_bound(const Mat3& sigma) {
-  const double q = sigma.trace() / 3;
-  return q + 2 * std::sqrt((sigma - q * Mat3::Identity()).squaredNorm() / 6);
+  const double q = (sigma(0, 0) + sigma(1, 1) + sigma(2, 2)) * (1.0 / 3);
+  const double a = sigma(0, 0) - q, b = sigma(1, 1) - q, c = sigma(2, 2) - q;
+  const double off = sigma(0, 1) * sigma(0, 1) + sigma(0, 2) * sigma(0, 2) + sigma(1, 2) * sigma(1, 2);
+  return q + 2 * std::sqrt((a * a + b * b + c * c + 2 * off) * (1.0 / 6));
 }
 
-// The eigenvalues by Smith's (1961) closed form q + 2p cos(phi + 2 pi k / 3),
-// phi = acos(det(B) / 2) / 3, B = (Sigma - q I) / p. acos is ill-conditioned where two eigenvalues
-// nearly coincide: those two then carry up to about sqrt(eps) p of error, while one apart from
-// the others by kSeparation of the largest has O(eps p / kSeparation), and its eigenvector
-// O(eps / kSeparation^2).
+// The eigenvalues by Smith's (1961) closed form q + p beta_k, q = tr / 3, p^2 = |Sigma - q I|_F^2 / 6:
+// the beta_k = 2 cos(acos(y) / 3 + 2 pi k / 3) are the roots of beta^3 - 3 beta = 2 y,
+// y = det(B) / 2, B = (Sigma - q I) / p. Solved without trigonometry: the root of largest
+// magnitude r (sign y) lies in [sqrt 3, 2], where f' >= 6, so a polynomial guess (error 2.6e-6)
+// and one Halley step give it to round-off; the other two are the roots of the quadratic left.
+// A nearly repeated pair is ill-conditioned in any form: it carries up to about sqrt(eps) p of
+// error, while one apart from the others by kSeparation of the largest has O(eps p / kSeparation),
+// and its eigenvector O(eps / kSeparation^2).
 struct ClosedFormEigenvalues {
   Vec3 lambda = Vec3::Zero();  // ascending
   bool low_apart = false;      // lambda_1 - lambda_0 >= kSeparation lambda_2
@@ -65,18 +75,48 @@ struct ClosedFormEigenvalues {
 };
 ClosedFormEigenvalues closed_form_eigenvalues(const Mat3& sigma) {
   ClosedFormEigenvalues out;
-  const double q = sigma.trace() / 3;
-  const Mat3 shifted = sigma - q * Mat3::Identity();
-  const double p = std::sqrt(shifted.squaredNorm() / 6);
-  if (!(p > 0)) return out;
-  const double half_det = 0.5 * (shifted / p).determinant();
-  const double phi = std::acos(std::clamp(half_det, -1.0, 1.0)) / 3;
-  out.lambda[2] = q + 2 * p * std::cos(phi);
-  out.lambda[0] = q + 2 * p * std::cos(phi + 2.0943951023931957);  // + 2 pi / 3
-  out.lambda[1] = 3 * q - out.lambda[0] - out.lambda[2];
+  const double s01 = sigma(0, 1), s02 = sigma(0, 2), s12 = sigma(1, 2);
+  const double q = (sigma(0, 0) + sigma(1, 1) + sigma(2, 2)) * (1.0 / 3);
+  const double a = sigma(0, 0) - q, b = sigma(1, 1) - q, c = sigma(2, 2) - q;
+  const double p2 = (a * a + b * b + c * c + 2 * (s01 * s01 + s02 * s02 + s12 * s12)) * (1.0 / 6);
+  if (!(p2 > 0)) return out;
+  const double p = std::sqrt(p2);
+  const double shifted_det = a * (b * c - s12 * s12) - s01 * (s01 * c - s12 * s02) + s02 * (s01 * s12 - b * s02);
+  const double y = std::clamp(shifted_det / (2 * p2 * p), -1.0, 1.0);
+  const double t = std::fabs(y);
+  // Least-squares quintic of 2 cos(acos(t) / 3) on [0, 1], then one Halley step (cubic convergence).
+  const double guess =
+      1.7320534 +
+      t * (0.33321908 + t * (-0.094983746 + t * (0.043731385 + t * (-0.017944534 + t * 0.0039263548))));
+  const double f = guess * (guess * guess - 3) - 2 * t, df = 3 * (guess * guess - 1);
+  const double r = guess - 2 * f * df / (2 * df * df - 6 * guess * f);
+  // beta^3 - 3 beta - 2t = (beta - r)(beta^2 + r beta + r^2 - 3): the others are (-r -+ spread) / 2.
+  const double spread = std::sqrt(std::max(0.0, 3 * (2 - r) * (2 + r)));
+  const Vec3 beta = y >= 0 ? Vec3(-0.5 * (r + spread), 0.5 * (spread - r), r)
+                           : Vec3(-r, 0.5 * (r - spread), 0.5 * (r + spread));
+  out.lambda = Vec3::Constant(q) + p * beta;
   const double gap = kSeparation * out.lambda[2];
   out.low_apart = out.lambda[1] - out.lambda[0] >= gap;
   out.high_apart = out.lambda[2] - out.lambda[1] >= gap;
+  return out;
+}
+
+// Sigma + g(Sigma) for symmetric Sigma with the simple eigenvalues lambda, g the quadratic through
+// (lambda_k, change_k) in Newton's form: sum_k change_k P_k without eigenvectors
+// (Sylvester's formula). The divided differences carry O(eps / kSeparation^2) of the change.
+Mat3 add_spectral_change(const Mat3& sigma, const Vec3& lambda, const Vec3& change) {
+  const double d01 = (change[1] - change[0]) / (lambda[1] - lambda[0]);
+  const double d12 = (change[2] - change[1]) / (lambda[2] - lambda[1]);
+  const double d012 = (d12 - d01) / (lambda[2] - lambda[0]);
+  Mat3 a = sigma, b = sigma;
+  for (int k = 0; k < 3; ++k) a(k, k) -= lambda[0], b(k, k) -= lambda[1];
+  // Upper triangle only: a and b commute, so a b is symmetric and the result is symmetric as stored.
+  Mat3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j) {
+      const double ab = a(i, 0) * b(0, j) + a(i, 1) * b(1, j) + a(i, 2) * b(2, j);
+      out(i, j) = out(j, i) = sigma(i, j) + d01 * a(i, j) + d012 * ab + (i == j ? change[0] : 0.0);
+    }
   return out;
 }
 
@@ -126,9 +166,9 @@ StretchCaps stretch_caps(const Mat3& before, double axis2_m2, double max_anisotr
   // u / ratio, u an upper bound of lambda_max, proves the anisotropy. The anisotropy's tolerance
   // is the larger, so that a Gaussian held at both caps passes by 3e-6, not by round-off.
   const double largest_bound = axis2_m2 * (1 + kCapTolerance);
-  if (positive_definite(largest_bound * Mat3::Identity() - before)) {
+  if (shifted_positive_definite(before, largest_bound, -1)) {
     const double upper = std::min(largest_bound, smith_upper_bound(before));
-    if (positive_definite(before - (upper / (ratio * (1 + 4 * kCapTolerance))) * Mat3::Identity()))
+    if (shifted_positive_definite(before, upper / (ratio * (1 + 4 * kCapTolerance)), 1))
       return {axis2_m2, max_anisotropy};
   }
   // Otherwise from the closed-form eigenvalues (within about 1e-8 of the true ones, far below the
@@ -151,17 +191,12 @@ bool limit_stretch_closed_form(Mat3& sigma, const StretchCaps& caps, bool& chang
   const double k2 = caps.anisotropy * caps.anisotropy;
   changed = false;
   if (e.low_apart && e.high_apart) {
-    // Sigma + sum_k (clamped_k - lambda_k) v_k v_k^T over the eigenvalues the clamp moves.
+    // Sigma + sum_k (clamped_k - lambda_k) v_k v_k^T.
     const double largest = std::min(e.lambda[2], caps.largest_variance_m2);
     const double floor = largest / k2;
-    Mat3 bounded = sigma;
-    for (int k = 0; k < 3; ++k) {
-      const double target = std::clamp(e.lambda[k], floor, largest);
-      if (target == e.lambda[k]) continue;
-      bounded += (target - e.lambda[k]) * simple_projector(sigma, e.lambda[k]);
-      changed = true;
-    }
-    if (changed) sigma = 0.5 * (bounded + bounded.transpose());
+    const Vec3 change = e.lambda.cwiseMax(floor).cwiseMin(largest) - e.lambda;
+    changed = (change.array() != 0).any();
+    if (changed) sigma = add_spectral_change(sigma, e.lambda, change);
     return true;
   }
   // A nearly repeated pair is handled only where both go to the same bound by a margin far above

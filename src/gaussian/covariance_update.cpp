@@ -6,6 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/errors.h"
+#include "gaussian/pair_gradient_sum.h"
 #include "gaussian/small_matrix.h"
 
 namespace gsph::gaussian {
@@ -135,9 +136,14 @@ CovarianceUpdateReport advance_covariances(ParticleSet& particles,
     reduction(max : max_squared_norm)
   for (std::size_t k = 0; k < n; ++k) {
     const Index i = static_cast<Index>(k);
-    const GradientAndMoment sums = gradient_and_moment_from_pairs(
-        particles, volumes_m3, fluid_neighbors, fluid_grad_w, i, corrected);
-    const ParticleVelocityGradient l = velocity_gradient_of(sums, settings.gradient);
+    ParticleVelocityGradient l;
+    if (corrected)
+      l = velocity_gradient_of(gradient_and_moment_from_pairs(particles, volumes_m3, fluid_neighbors,
+                                                              fluid_grad_w, i, true),
+                               settings.gradient);
+    else
+      l.gradient_1_s = weighted_difference_gradient(particles.velocity_m_s, volumes_m3,
+                                                    fluid_neighbors, fluid_grad_w, i);
     if (l.fell_back) ++fallbacks;
     max_squared_norm = std::max(max_squared_norm, l.gradient_1_s.squaredNorm());
     const std::optional<Mat3> a =

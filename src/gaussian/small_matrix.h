@@ -41,12 +41,17 @@ inline double one_norm(const Mat3& m) {
   return larger > column[2] ? larger : column[2];
 }
 
-// A S A^T, symmetrised so that round-off never makes the stored matrix asymmetric. Eigen's
-// product, whose rounding the covariance cases were validated with (written out as scalar sums it
-// was 8 % faster but made covariance_rotation's round-off-sized errors 1.4x larger).
+// A S A^T for symmetric S: A S in full, then the upper triangle of (A S) A^T mirrored, so the
+// stored matrix is symmetric exactly. Scalar sums: Eigen's product stayed a call at -O2.
 inline Mat3 symmetric_congruence(const Mat3& a, const Mat3& s) {
-  const Mat3 product = a * s * a.transpose();
-  return 0.5 * (product + product.transpose());
+  double as[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) as[i][j] = a(i, 0) * s(0, j) + a(i, 1) * s(1, j) + a(i, 2) * s(2, j);
+  Mat3 out;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i; j < 3; ++j)
+      out(i, j) = out(j, i) = as[i][0] * a(j, 0) + as[i][1] * a(j, 1) + as[i][2] * a(j, 2);
+  return out;
 }
 
 }  // namespace gsph::gaussian

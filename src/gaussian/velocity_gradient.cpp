@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "gaussian/pair_gradient_sum.h"
+
 namespace gsph::gaussian {
 
 GradientAndMoment gradient_and_moment(const ParticleSet& particles,
@@ -18,37 +20,6 @@ GradientAndMoment gradient_and_moment(const ParticleSet& particles,
   });
   return out;
 }
-
-namespace {
-
-// sum_k V_j (a_j - a_i) (x) grad_i W_ij over particle i's pairs, in nine scalar sums: written as an
-// Eigen outer-product add, the loop was not inlined and took most of the covariance update.
-template <class Field>
-Mat3 weighted_difference_gradient(const Field& field, std::span<const double> volumes_m3,
-                                  const sph::NeighborList& fluid_neighbors,
-                                  std::span<const sph::PairGradient> fluid_grad_w, Index i) {
-  const Vec3& a_i = field[i];
-  double s00 = 0, s01 = 0, s02 = 0, s10 = 0, s11 = 0, s12 = 0, s20 = 0, s21 = 0, s22 = 0;
-  const Index end = fluid_neighbors.offsets[i + 1];
-  for (Index k = fluid_neighbors.offsets[i]; k < end; ++k) {
-    const Index j = fluid_neighbors.indices[k];
-    // Read from the stored table, so the single-precision rounding cannot be folded away.
-    const float* g = fluid_grad_w[k].data();
-    const double g0 = g[0], g1 = g[1], g2 = g[2];
-    const double volume_j = volumes_m3[j];
-    const double d0 = volume_j * (field[j][0] - a_i[0]);
-    const double d1 = volume_j * (field[j][1] - a_i[1]);
-    const double d2 = volume_j * (field[j][2] - a_i[2]);
-    s00 += d0 * g0, s01 += d0 * g1, s02 += d0 * g2;
-    s10 += d1 * g0, s11 += d1 * g1, s12 += d1 * g2;
-    s20 += d2 * g0, s21 += d2 * g1, s22 += d2 * g2;
-  }
-  Mat3 sum;
-  sum << s00, s01, s02, s10, s11, s12, s20, s21, s22;
-  return sum;
-}
-
-}  // namespace
 
 GradientAndMoment gradient_and_moment_from_pairs(const ParticleSet& particles,
                                                  std::span<const double> volumes_m3,

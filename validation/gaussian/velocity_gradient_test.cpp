@@ -7,6 +7,8 @@
 
 #include <random>
 
+#include "gaussian/pair_gradient_sum.h"
+
 namespace gsph::gaussian {
 namespace {
 
@@ -96,6 +98,37 @@ TEST(VelocityGradient, StoredPairGradientsGiveTheSameSumsUpToTheirRounding) {
     EXPECT_EQ(plain_only.moment, Mat3::Zero());
   }
   EXPECT_GT(worst_relative, 0.0);  // the rounding is there: the two paths are not the same numbers
+}
+
+TEST(VelocityGradient, VectorAndScalarPairSumsAgree) {
+  // The AVX2 loop (where the build has it) and the scalar one: the same products in the same
+  // order, so they may differ only by the contraction of a multiply-add, 1e-15 of the sum of the
+  // magnitudes of its terms. Catches a lane or a column out of place in either loop.
+  const Cloud c = jittered_cloud(general_gradient(), 6);
+  const sph::Kernel kernel(sph::KernelType::cubic_spline, c.h);
+  sph::PairKernels pairs;
+  sph::compute_pair_kernels(pairs, kernel, c.particles.position_m, c.particles.mass_kg, {}, c.neighbors);
+  std::vector<double> volumes;
+  particle_volumes(c.particles, volumes);
+  for (Index i = 0; i < c.particles.size(); ++i) {
+    const Mat3 scalar = weighted_difference_gradient_scalar(c.particles.velocity_m_s, volumes,
+                                                            c.neighbors.fluid, pairs.fluid_grad_w, i);
+    Mat3 magnitude = Mat3::Zero();
+    for (Index k = c.neighbors.fluid.offsets[i]; k < c.neighbors.fluid.offsets[i + 1]; ++k) {
+      const Index j = c.neighbors.fluid.indices[k];
+      const Vec3 d = volumes[j] * (c.particles.velocity_m_s[j] - c.particles.velocity_m_s[i]);
+      magnitude += d.cwiseAbs() * sph::stored_gradient(pairs.fluid_grad_w[k]).cwiseAbs().transpose();
+    }
+    const Mat3 dispatched = weighted_difference_gradient(c.particles.velocity_m_s, volumes,
+                                                         c.neighbors.fluid, pairs.fluid_grad_w, i);
+    EXPECT_TRUE(((dispatched - scalar).cwiseAbs().array() <= 1e-15 * magnitude.array()).all()) << i;
+#if defined(__AVX2__)
+    const Mat3 vector = weighted_difference_gradient_avx2(c.particles.velocity_m_s, volumes,
+                                                          c.neighbors.fluid, pairs.fluid_grad_w, i);
+    EXPECT_TRUE(((vector - scalar).cwiseAbs().array() <= 1e-15 * magnitude.array()).all()) << i;
+    EXPECT_GT(scalar.cwiseAbs().minCoeff(), 0.0) << i;  // every entry is a real sum
+#endif
+  }
 }
 
 TEST(VelocityGradient, CorrectedIsExactForLinearFields) {
