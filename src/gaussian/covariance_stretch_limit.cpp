@@ -199,20 +199,28 @@ bool limit_stretch_closed_form(Mat3& sigma, const StretchCaps& caps, bool& chang
     if (changed) sigma = add_spectral_change(sigma, e.lambda, change);
     return true;
   }
-  // A nearly repeated pair is handled only where both go to the same bound by a margin far above
-  // their error: the result is then t_s P_s + t_pair (I - P_s), P_s of the separated eigenvalue.
+  // A nearly repeated pair is handled only where the clamp treats both alike, by a margin far above
+  // their error: the result then needs only P_s of the separated eigenvalue.
   const double margin = kPairMargin * e.lambda[2];
+  // All inside the caps (a disc whose top pair is below the cap, the cheap bound's loosest case).
+  if (e.lambda[2] < caps.largest_variance_m2 - margin && e.lambda[0] - e.lambda[2] / k2 > margin) return true;
   if (e.low_apart && e.lambda[1] - caps.largest_variance_m2 > margin) {  // both top ones at the cap
     const double largest = caps.largest_variance_m2;
     const double bottom = std::clamp(e.lambda[0], largest / k2, largest);
     const Mat3 p0 = simple_projector(sigma, e.lambda[0]);
     sigma = bottom * p0 + largest * (Mat3::Identity() - p0);
-  } else if (e.high_apart) {  // both thin ones at the floor
+  } else if (e.high_apart) {  // both thin ones at the floor, or both above it
     const double largest = std::min(e.lambda[2], caps.largest_variance_m2);
     const double floor = largest / k2;
-    if (!(floor - e.lambda[1] > margin)) return false;
     const Mat3 p2 = simple_projector(sigma, e.lambda[2]);
-    sigma = largest * p2 + floor * (Mat3::Identity() - p2);
+    if (floor - e.lambda[1] > margin) {
+      sigma = largest * p2 + floor * (Mat3::Identity() - p2);
+    } else if (e.lambda[0] - floor > margin) {  // both thin ones above the floor: only the top moves
+      if (largest == e.lambda[2]) return true;
+      sigma += (largest - e.lambda[2]) * p2;
+    } else {
+      return false;
+    }
   } else {
     return false;
   }

@@ -36,8 +36,9 @@ Mat3 random_sigma(std::mt19937& rng, const Vec3& variances) {
 // Variances relative to the cap as the dam break's limited Gaussians have them after one step:
 // a thin axis just below the floor 1/16 and the top about the cap, the middle one anywhere apart
 // from both (kind 0); the top two nearly repeated, both above the cap (1); the bottom two nearly
-// repeated, both below the floor (2): the cases the closed form claims. Kind 3 straddles the
-// floor and the cap, where it may also decline.
+// repeated, both below the floor (2); a disc inside the caps, its top pair nearly repeated below the
+// cap (4); the bottom two nearly repeated above the floor, the top above the cap (5): the cases the
+// closed form claims. Kind 3 straddles the floor and the cap, where it may also decline.
 Vec3 near_the_caps(std::mt19937& rng, int kind) {
   std::uniform_real_distribution<double> u(0, 1);
   const double floor = 1.0 / (kAnisotropy * kAnisotropy);
@@ -50,6 +51,14 @@ Vec3 near_the_caps(std::mt19937& rng, int kind) {
     case 2: {
       const double thin = floor * (1 - 1e-3 - 0.02 * u(rng));
       return kCap * Vec3(thin * (1 - 1e-3 * u(rng)), thin, 1 + 0.02 * u(rng));
+    }
+    case 4: {
+      const double top = 0.9 + 0.09 * u(rng);
+      return kCap * Vec3(floor * (1.05 + 0.5 * u(rng)), top * (1 - 1e-3 * u(rng)), top);
+    }
+    case 5: {
+      const double thin = floor * (1.001 + 0.02 * u(rng));
+      return kCap * Vec3(thin * (1 - 1e-4 * u(rng)), thin, 1 + 0.02 * u(rng));
     }
     default: {
       const double top = 1 + 0.02 * (u(rng) - 0.3);
@@ -69,7 +78,7 @@ double relative_difference(const Mat3& a, const Mat3& b) { return (a - b).norm()
 TEST(CovarianceStretchClosedForm, AgreesWithTheEigenSolverAtTheCaps) {
   std::mt19937 rng(5);
   const StretchCaps caps{kCap, kAnisotropy};
-  for (int kind = 0; kind < 4; ++kind) {
+  for (int kind = 0; kind < 6; ++kind) {
     int answered = 0;
     double worst = 0;
     for (int trial = 0; trial < 3000; ++trial) {
@@ -87,7 +96,7 @@ TEST(CovarianceStretchClosedForm, AgreesWithTheEigenSolverAtTheCaps) {
       EXPECT_LE(relative_difference(closed, iterative), kAgreement) << kind << " " << trial;
       EXPECT_EQ(changed, iterative_changed) << kind << " " << trial;
     }
-    if (kind < 3) {
+    if (kind != 3) {
       EXPECT_EQ(answered, 3000) << kind;  // it answers every case it claims
     }
     RecordProperty("worst_relative_difference_kind_" + std::to_string(kind), short_number(worst));
