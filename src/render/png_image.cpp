@@ -40,10 +40,9 @@ void write_png(const std::string& path, const Image& image, bool with_alpha) {
   png.width = image.width_px;
   png.height = image.height_px;
   png.format = with_alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
-  png_alloc_size_t size = 0;
-  if (!png_image_write_to_memory(&png, nullptr, &size, 0, pixels.data(), 0, nullptr))
-    throw InputError(path + ": cannot encode PNG: " + png.message);
-  std::vector<unsigned char> encoded(size);
+  // One encoding into a buffer of libpng's bound on the size (asking for the size first encodes twice).
+  std::vector<unsigned char> encoded(PNG_IMAGE_PNG_SIZE_MAX(png));
+  png_alloc_size_t size = encoded.size();
   if (!png_image_write_to_memory(&png, encoded.data(), &size, 0, pixels.data(), 0, nullptr))
     throw InputError(path + ": cannot encode PNG: " + png.message);
   io::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(encoded.data()), size));
