@@ -41,10 +41,10 @@ struct StretchCaps {
 };
 StretchCaps stretch_caps(const Mat3& before, double axis2_m2, double max_anisotropy);
 
-// The limit by the closed-form eigen-decomposition (no iteration), where Sigma's eigenvalues are
-// apart by at least 5 % of the largest, or where two nearly repeated ones both go to the same
-// bound by a clear margin; returns false (Sigma untouched) elsewhere. `changed`: whether it
-// changed Sigma.
+// The limit by closed-form eigenvalues (no iteration), where Sigma's eigenvalues are apart by at
+// least 5 % of the largest, or where the clamp treats two nearly repeated ones alike by a clear
+// margin (both at one bound, or both inside the caps); returns false (Sigma untouched) elsewhere.
+// `changed`: whether it changed Sigma.
 bool limit_stretch_closed_form(Mat3& sigma, const StretchCaps& caps, bool& changed);
 
 // The limit by the iterative eigen-decomposition: every case. Returns whether it changed Sigma.
