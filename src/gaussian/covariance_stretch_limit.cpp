@@ -20,7 +20,8 @@ constexpr double kBoundMargin = 1e-9;
 // (a Gaussian held at the caps sits on them up to round-off, and its caps crept up by round-off).
 constexpr double kCapTolerance = 1e-6;
 // A nearly repeated pair of eigenvalues is clamped in closed form only when both are beyond the
-// same bound by this (relative to lambda_max), far above their closed-form error of ~1e-8.
+// same bound, or both inside the caps, by this (relative to lambda_max), far above their
+// closed-form error of ~1e-8.
 constexpr double kPairMargin = 1e-6;
 // The closed-form eigen-decomposition is used only where the eigenvalues are this far apart
 // (relative to the largest): its eigenvectors then carry O(eps / 0.05^2), about 9e-14 (measured
