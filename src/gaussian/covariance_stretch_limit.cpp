@@ -213,12 +213,12 @@ bool limit_stretch_closed_form(Mat3& sigma, const StretchCaps& caps, bool& chang
   } else if (e.high_apart) {  // both thin ones at the floor, or both above it
     const double largest = std::min(e.lambda[2], caps.largest_variance_m2);
     const double floor = largest / k2;
-    const Mat3 p2 = simple_projector(sigma, e.lambda[2]);
     if (floor - e.lambda[1] > margin) {
+      const Mat3 p2 = simple_projector(sigma, e.lambda[2]);
       sigma = largest * p2 + floor * (Mat3::Identity() - p2);
     } else if (e.lambda[0] - floor > margin) {  // both thin ones above the floor: only the top moves
       if (largest == e.lambda[2]) return true;
-      sigma += (largest - e.lambda[2]) * p2;
+      sigma += (largest - e.lambda[2]) * simple_projector(sigma, e.lambda[2]);
     } else {
       return false;
     }

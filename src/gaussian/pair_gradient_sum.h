@@ -1,5 +1,6 @@
-// The pair sum under every velocity gradient of the covariance update, inline: called once per
-// particle per step, a call returning the matrix through memory cost a store-forward stall.
+// The pair sum under every velocity gradient of the covariance update, inline in the update's
+// per-particle loop (through a call into velocity_gradient.cpp that pass was 7 % slower,
+// docs/findings/performance.md).
 #pragma once
 #include <span>
 
