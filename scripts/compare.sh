@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # scripts/compare.sh REV [NAME...] [-o DIR]: builds revision REV in a temporary git worktree and the
-# working tree, runs the same validation cases (default: all) with both, and writes DIR/comparison.md
-# (every metric of REV against the working tree, with the noise bands of the committed baseline
-# results/validation/metrics.jsonl and a verdict per metric) and overlay plots of the dam-break front
-# and hydrostatic pressure of both. DIR defaults to runs/compare/<REV>. Exit 1 on a regression.
+# working tree, runs the same validation cases (default: all) with both as noise ensembles of 8
+# perturbed members (GSPH_ENSEMBLE overrides; docs/validation.md#baseline), and writes
+# DIR/comparison.md (every metric of REV against the working tree, a verdict per metric) and overlay
+# plots of the dam-break front and hydrostatic pressure of both. DIR defaults to runs/compare/<REV>.
+# Exit 1 on a REGRESSION or a FLAKY check.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 usage() { echo "usage: scripts/compare.sh REV [NAME...] [-o DIR]" >&2; exit 2; }
@@ -33,12 +34,12 @@ rm -rf "$out/base" "$out/now"
 mkdir -p "$out/base" "$out/now"
 echo "compare: running the cases with $rev"
 base_status=0
-"$tree/build/src/app/gsph" validate --json --report "$out/base" "${names[@]}" > "$out/base.jsonl" || base_status=$?
+ensemble=${GSPH_ENSEMBLE:-8}
+"$tree/build/src/app/gsph" validate --json --ensemble "$ensemble" --report "$out/base" "${names[@]}" \
+  > "$out/base.jsonl" || base_status=$?
 echo "compare: running the cases with the working tree"
 status=0
-noise=()
-[ -f results/validation/metrics.jsonl ] && noise=(--noise results/validation/metrics.jsonl)
-build/src/app/gsph validate --baseline "$out/base.jsonl" "${noise[@]}" --report "$out/now" "${names[@]}" \
+build/src/app/gsph validate --baseline "$out/base.jsonl" --ensemble "$ensemble" --report "$out/now" "${names[@]}" \
   > "$out/table.md" || status=$?
 [ "$status" -le 1 ] || { cat "$out/table.md"; exit "$status"; }
 /usr/bin/python3 scripts/plots/compare_plots.py "$out/base" "$out/now" --labels "$rev" "working tree" --out-dir "$out"

@@ -16,9 +16,10 @@ python=/usr/bin/python3
 "$gsph" info --case-reference > results/case_reference.md
 start=$(date +%s)
 status=0
-# The baseline of `gsph validate --baseline`: each metric with its noise band over the case and two
-# starts moved by 1e-9 of the spacing (docs/validation.md#noise-bands); about 3x the time of one run.
-"$gsph" validate --json --ensemble 2 --report results/validation > results/validation/metrics.jsonl || status=$?
+# The baseline of `gsph validate --baseline`: every case as member 0 and 8 perturbed members
+# (docs/validation.md#baseline), the cases one per core; about an hour on 2 cores. It exits with 1
+# when a check fails in a case (today: the known failures).
+bash scripts/baseline.sh --report results/validation || status=$?
 echo "reproduce: $(( $(date +%s) - start )) s for the validation cases (exit $status)"
 
 "$python" scripts/plots/validation_plots.py results/validation results/validation

@@ -42,13 +42,20 @@ void register_commands(CLI::App& cli) {
   validate->add_flag("--json", s.validate.json, "one JSON object per case");
   validate->add_option("--report", s.validate.report_dir, "directory for CSV report files");
   validate->add_option("--ensemble", s.validate.ensemble,
-                       "also run N starts moved by 1e-9 of the spacing; writes each metric's noise band");
+                       "also run N members whose starts are moved by 1e-9 of the spacing (every "
+                       "member's values are written; with --baseline: default the baseline's N)");
   validate->add_option("--member", s.validate.member,
-                       "run as noise-ensemble member K: starts moved by 1e-9 of the spacing, seed K");
+                       "run only noise-ensemble member K (starts moved by 1e-9 of the spacing, seed K)");
   validate->add_option("--baseline", s.validate.baseline_file,
-                       "compare every metric with this `--json` output; exit 1 on a regression");
-  validate->add_option("--noise", s.validate.noise_file,
-                       "with --baseline: noise bands from this file (default: the baseline's own)");
+                       "compare both ensembles row by row with this `--json` output; exit 1 on a "
+                       "REGRESSION or a FLAKY check");
+  validate->add_option("--accept-dropped", s.validate.accept_dropped,
+                       "with --baseline: CASE.METRIC, a check this change removes or demotes on "
+                       "purpose (repeatable)");
+  validate->add_flag("--list", s.validate.list,
+                     "print the chosen cases (default: the default run), one per line, and exit");
+  validate->add_flag("--fail-fast", s.validate.fail_fast,
+                     "with --baseline: stop at the first member that fails the gate for sure");
   CLI::App* info = cli.add_subcommand("info", "summary of a 3DGS .ply or a run archive (run.h5)");
   info->add_option("file", s.info.file, ".ply or run.h5");
   info->add_flag("--case-reference", s.info.case_reference,

@@ -6,6 +6,9 @@ add_library(gsph_validation
   known_failure_pins.cpp
   ensemble.cpp
   baseline.cpp
+  baseline_file.cpp
+  case_ensemble.cpp
+  comparison_statistics.cpp
   refinement.cpp
   refinement_covariance.cpp
   refinement_dam_break.cpp

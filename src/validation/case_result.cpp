@@ -42,6 +42,10 @@ bool CaseResult::passed() const {
 void CaseResult::at_most(std::string metric, double value, double limit, std::string source) {
   metrics.push_back({std::move(metric), value, limit, 0, Comparison::at_most, std::move(source)});
 }
+void CaseResult::at_most_round_off(std::string metric, double value, double limit, std::string source) {
+  at_most(std::move(metric), value, limit, std::move(source));
+  metrics.back().round_off = true;
+}
 void CaseResult::at_least(std::string metric, double value, double limit, std::string source) {
   metrics.push_back({std::move(metric), value, limit, 0, Comparison::at_least, std::move(source)});
 }
@@ -83,6 +87,7 @@ std::string to_json_line(const CaseResult& result) {
                           {"source", m.source}};
     if (m.comparison == Comparison::near && !m.report_only) row["target"] = m.target;
     if (m.noise_band >= 0) row["noise_band"] = m.noise_band;
+    if (m.round_off) row["round_off"] = true;
     metrics.push_back(row);
   }
   nlohmann::json line{{"case", result.name}, {"passed", result.passed()}, {"metrics", metrics}};

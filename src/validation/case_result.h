@@ -18,6 +18,10 @@ struct Metric {
   std::string source;  // where the limit comes from
   bool report_only = false;  // a reported number: no limit, never a pass (docs/validation.md)
   double noise_band = -1;    // run-to-run spread from a noise ensemble; < 0 = not measured
+  // The exact value is zero (two computations of one quantity compared, a symmetric sum): what
+  // the row reads is round-off, so a baseline comparison judges its order of magnitude only
+  // (docs/validation.md#baseline).
+  bool round_off = false;
 
   bool is_check() const { return !report_only; }
   // Only for checks: value within the limit (a NaN fails).
@@ -32,6 +36,8 @@ struct CaseResult {
   // Every check passed (reported rows do not count) and there is at least one check.
   bool passed() const;
   void at_most(std::string metric, double value, double limit, std::string source);
+  // at_most for a row whose exact value is zero (Metric::round_off).
+  void at_most_round_off(std::string metric, double value, double limit, std::string source);
   void at_least(std::string metric, double value, double limit, std::string source);
   void near(std::string metric, double value, double target, double tolerance, std::string source);
   void report(std::string metric, double value, std::string source);

@@ -77,8 +77,9 @@ std::vector<char> compressed_at_end(const CapturedDensitySolve& c, const sim::Ca
 // Measured against predicted: the last iteration's factor e_N / e_(N-1) against the spectral radius
 // rho of M on the final compressed set, with omega the case's relaxation (not the solver's). After
 // the set settles the ratios approach rho as a theta^k, theta = the subdominant ratio of M, so the
-// last one is within |r_N - r_(N-1)| theta / (1 - theta) of its limit; plus the Lanczos bound of
-// rho and the round-off of the measure.
+// last one is within |r_N - r_(N-1)| theta / (1 - theta) of its limit, or, from every second
+// ratio, |r_N - r_(N-2)| theta^2 / (1 - theta^2): the larger, because a mode of M near -theta makes
+// the one-step change alternate small and large; plus the Lanczos bound of rho and the round-off.
 SolveConvergence analyse(const CapturedDensitySolve& c, const sim::CaseSettings& settings, bool divergence,
                          double case_tolerance) {
   SolveConvergence out;
@@ -89,16 +90,18 @@ SolveConvergence analyse(const CapturedDensitySolve& c, const sim::CaseSettings&
   const std::vector<double>& e = out.report.history_percent;
   const std::size_t n = e.size();
   out.iterations_to_case_tolerance = first_iteration_at_or_below(out.report, case_tolerance);
-  if (n < 3) {
+  if (n < 4) {
     out.measured_contraction = 1e300;
     return out;
   }
-  const double last = e[n - 1] / e[n - 2], before = e[n - 2] / e[n - 3];
+  const double last = e[n - 1] / e[n - 2], before = e[n - 2] / e[n - 3], two_before = e[n - 3] / e[n - 4];
   out.measured_contraction = last;
   out.last_ratio_change = std::abs(last - before);
+  out.two_step_ratio_change = std::abs(last - two_before);
   const double theta = std::min(out.spectrum.subdominant_ratio(), 0.999);
-  out.contraction_band = out.last_ratio_change * theta / (1 - theta) + out.spectrum.spectral_radius_bound() +
-                         kRatioRoundOff;
+  out.contraction_band = std::max(out.last_ratio_change * theta / (1 - theta),
+                                  out.two_step_ratio_change * theta * theta / (1 - theta * theta)) +
+                         out.spectrum.spectral_radius_bound() + kRatioRoundOff;
   return out;
 }
 
@@ -178,7 +181,7 @@ CaseResult run_convergence(const CaseOptions& options) {
            s.contraction_band,
            "the spectral radius of I - omega D^-1 A on the particles still compressed at the end, from "
            "the assembled A of the same state (reference/jacobi_spectrum.h); band: the last ratio's "
-           "change times theta / (1 - theta), theta the subdominant ratio, plus the Lanczos bound and "
+           "change times theta / (1 - theta) or its two-step change times theta^2 / (1 - theta^2), the larger, theta the subdominant ratio, plus the Lanczos bound and "
            "1e-5 of round-off" + cite);
     // The band must resolve the rate 1 - rho: a solve whose ratios have not settled (the compressed
     // set still changing, a subdominant mode as slow as the dominant one) cannot confirm it.

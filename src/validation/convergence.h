@@ -17,6 +17,7 @@ struct SolveConvergence {
   reference::JacobiSpectrum spectrum;   // of the relaxed Jacobi matrix on the final compressed set
   double measured_contraction = 0;      // e_N / e_(N-1), the last iteration's factor
   double last_ratio_change = 0;         // |e_N / e_(N-1) - e_(N-1) / e_(N-2)|
+  double two_step_ratio_change = 0;     // |e_N / e_(N-1) - e_(N-2) / e_(N-3)|
   double contraction_band = 0;          // derived in convergence.cpp
   int iterations_to_case_tolerance = 0; // the first iteration at or below the case's tolerance
 };

@@ -56,21 +56,21 @@ CaseResult run_covariance_rotation(const CaseOptions& options) {
   const char* closed =
       "implicit Euler closed form (docs/validation.md#covariance_rotation); 1e-12 relative "
       "(N = 1000 steps of round-off)";
-  r.at_most("implicit_euler.major_in_plane_eigenvalue_rel_error",
+  r.at_most_round_off("implicit_euler.major_in_plane_eigenvalue_rel_error",
             std::abs(plane.eigenvalues()[1] / (4e-4 * shrink) - 1), 1e-12, closed);
-  r.at_most("implicit_euler.minor_in_plane_eigenvalue_rel_error",
+  r.at_most_round_off("implicit_euler.minor_in_plane_eigenvalue_rel_error",
             std::abs(plane.eigenvalues()[0] / (1e-4 * shrink) - 1), 1e-12, closed);
-  r.at_most("implicit_euler.det_rel_error",
+  r.at_most_round_off("implicit_euler.det_rel_error",
             std::abs(sigma.determinant() / (initial_covariance().determinant() * shrink * shrink) - 1),
             1e-12, closed);
-  r.at_most("implicit_euler.z_variance_rel_error", std::abs(sigma(2, 2) / 0.25e-4 - 1), 1e-12,
+  r.at_most_round_off("implicit_euler.z_variance_rel_error", std::abs(sigma(2, 2) / 0.25e-4 - 1), 1e-12,
             "z is outside the rotation plane: unchanged; round-off");
   const Eigen::Vector2d major = plane.eigenvectors().col(1);
   const double predicted_angle = steps * std::atan(theta);
   // The axis is defined up to sign: compare angles modulo pi.
   const double angle_error = std::remainder(std::atan2(major.y(), major.x()) - predicted_angle,
                                             std::numbers::pi);
-  r.at_most("implicit_euler.rotation_angle_rel_error", std::abs(angle_error) / predicted_angle,
+  r.at_most_round_off("implicit_euler.rotation_angle_rel_error", std::abs(angle_error) / predicted_angle,
             1e-12, closed);
 
   // Orders of convergence at T = 1 s for dt = 0.02 ... 0.0025 (N = 50 ... 400).
@@ -98,11 +98,11 @@ CaseResult run_covariance_rotation(const CaseOptions& options) {
     }
   }
   const Mat3 cayley = run(CovarianceIntegrator::cayley, dt, steps);
-  r.at_most("cayley.det_rel_change", std::abs(cayley.determinant() / initial_covariance().determinant() - 1),
+  r.at_most_round_off("cayley.det_rel_change", std::abs(cayley.determinant() / initial_covariance().determinant() - 1),
             1e-12,
             "Cayley of a skew L is orthogonal, det kept; round-off of N = 1000 steps "
             "(docs/validation.md#covariance_rotation)");
-  r.at_most("exponential.error_vs_exact", error_vs_exact_rotation(CovarianceIntegrator::exponential, dt, steps),
+  r.at_most_round_off("exponential.error_vs_exact", error_vs_exact_rotation(CovarianceIntegrator::exponential, dt, steps),
             1e-12, "exp(dt L)^N = exp(L N dt) exactly; round-off of N = 1000 steps");
   if (!options.report_dir.empty()) write_metrics_csv(r, options.report_dir + "/covariance_rotation.csv");
   return r;

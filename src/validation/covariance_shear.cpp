@@ -87,16 +87,16 @@ CaseResult run_covariance_shear(const CaseOptions& options) {
     }
     r.near("plain_sph_L.interior.bias_ratio_Lxy_over_gamma", bias_max, g, 1e-12,
            "= lattice moment g of kernel_moments (same lattice sum); 1e-12 for round-off");
-    r.at_most("plain_sph_L.interior.bias_ratio_spread", bias_max - bias_min, 1e-12,
+    r.at_most_round_off("plain_sph_L.interior.bias_ratio_spread", bias_max - bias_min, 1e-12,
               "uniform lattice: the same sum at every interior particle, round-off only");
     r.near("plain_sph_L.interior.bias_ratio_vs_issue", bias_max, 1.020042, 1e-6,
            "the plain gradient is 2 % too large (cubic spline, h = 2 dx), 1.020042 to 7 digits "
            "(docs/validation.md#kernel_moments)");
-    r.at_most("plain_sph_L.interior.max_rel_deviation_from_gL", off_pattern, 1e-12,
+    r.at_most_round_off("plain_sph_L.interior.max_rel_deviation_from_gL", off_pattern, 1e-12,
               "L_plain = L G with G = g I on the lattice (velocity_gradient.h); round-off");
     CovarianceSettings settings;  // plain, implicit Euler: the paper's update
     run_sph_updates(lattice, kSteps, dt, settings, sph::KernelType::cubic_spline);
-    r.at_most("implicit_euler.plain_sph_L.interior.max_rel_error_vs_biased_exact",
+    r.at_most_round_off("implicit_euler.plain_sph_L.interior.max_rel_error_vs_biased_exact",
               max_relative_error(lattice.particles.covariance_m2, lattice.initial,
                                  exact_deformation(g * l, kSteps * dt), lattice.interior),
               1e-10, "g L is nilpotent too: implicit Euler reproduces exp(g L N dt); round-off");

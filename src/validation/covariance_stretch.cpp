@@ -73,7 +73,7 @@ CaseResult run_covariance_stretch(const CaseOptions& options) {
                 1.5 * n * x * x * x * x / (1 - x) + 1e-13,
                 "bound (3/2) N (dt rho)^4 / (1 - dt rho) on the remainder after (2/3) N dt^3 tr(L^3); "
                 "1e-13 for round-off of the log det");
-      r.at_most(key + ".exponential.log_det_ratio",
+      r.at_most_round_off(key + ".exponential.log_det_ratio",
                 std::abs(log_det_ratio(l, CovarianceIntegrator::exponential, dt, n)), 1e-12,
                 "det exp(dt L) = exp(dt tr L) = 1: volume kept; round-off");
       r.report(key + ".cayley.log_det_ratio", log_det_ratio(l, CovarianceIntegrator::cayley, dt, n),

@@ -60,7 +60,7 @@ CaseResult run_free_fall(const CaseOptions&) {
   const double dt = settings.time.step.dt_s;
   const double spacing = 2 * settings.fluid.particle_radius_m;
   const FreeFallMetrics lattice = measure_free_fall(0.0);
-  r.at_most("lattice.discrete_trajectory_error", lattice.discrete_trajectory_error, 1e-9,
+  r.at_most_round_off("lattice.discrete_trajectory_error", lattice.discrete_trajectory_error, 1e-9,
             "internal forces cancel pairwise; 1e-9 relative (docs/validation.md#free_fall)");
   // x_N - (x0 + v0 t + g t^2/2) = g dt t / 2 exactly for symplectic Euler: ratio 1 (first order).
   r.near("lattice.first_order_deviation_over_g_dt_t_half", lattice.first_order_ratio, 1.0, 1e-6,
@@ -70,7 +70,7 @@ CaseResult run_free_fall(const CaseOptions&) {
   // the relative motion is round-off of the uniform velocity only, ~1e-16 |v| per step over 200
   // steps. A density rate, viscosity or boundary term that reads a particle's absolute velocity
   // instead of v_i - v_j gives the falling block's faces a compression and a push.
-  r.at_most("lattice.max_rms_speed_relative_to_com_m_s", lattice.max_rms_relative_speed_m_s,
+  r.at_most_round_off("lattice.max_rms_speed_relative_to_com_m_s", lattice.max_rms_relative_speed_m_s,
             1e-12 * (lattice.com_speed_m_s + 1.0),
             "Galilean invariance: a uniformly moving lattice below rho0 feels no force; catches "
             "absolute instead of relative velocities in a pair term (docs/validation.md#free_fall)");
@@ -79,7 +79,7 @@ CaseResult run_free_fall(const CaseOptions&) {
   // most its displacement sqrt(3) j per dt; after that no force acts on an unconfined block.
   const double jitter = 0.05 * spacing;
   const FreeFallMetrics jittered = measure_free_fall(jitter);
-  r.at_most("jittered.discrete_trajectory_error", jittered.discrete_trajectory_error, 1e-9,
+  r.at_most_round_off("jittered.discrete_trajectory_error", jittered.discrete_trajectory_error, 1e-9,
             "internal forces cancel pairwise; 1e-9 relative (docs/validation.md#free_fall)");
   r.at_most("jittered.max_rms_speed_relative_to_com_m_s", jittered.max_rms_relative_speed_m_s,
             std::sqrt(3.0) * jitter / dt,

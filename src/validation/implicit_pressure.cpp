@@ -406,19 +406,19 @@ CaseResult run_implicit_pressure(const CaseOptions& options) {
     const std::string key =
         !boundary ? "jittered_free" : (mirrored ? "jittered_akinci_mirrored" : "jittered_akinci");
     const OperatorCheck check = check_operator(c.fluid, c.pairs(), c.factor);
-    r.at_most(key + ".operator_vs_assembled", check.operator_difference, 1e-12,
+    r.at_most_round_off(key + ".operator_vs_assembled", check.operator_difference, 1e-12,
               "check 1 (docs/validation.md#implicit_pressure): matrix-free A e_k vs assembled A, "
               "relative to max |A|");
-    r.at_most(key + ".factor_vs_minus_inverse_diagonal", check.factor_difference, 1e-12,
+    r.at_most_round_off(key + ".factor_vs_minus_inverse_diagonal", check.factor_difference, 1e-12,
               "check 2 (docs/validation.md#implicit_pressure): DFSPH factor vs -1 / A_ii, relative");
     if (!mirrored)
-      r.at_most(key + ".DG_vs_minus_GtG", check.symmetric_form_difference, 1e-12,
+      r.at_most_round_off(key + ".DG_vs_minus_GtG", check.symmetric_form_difference, 1e-12,
                 "uniform masses: D = -G^T, so D G = -G^T G up to round-off");
     // Non-uniform masses (+-25 %, deterministic): A = D G is no longer symmetric, UMFPACK solves it.
     ParticleSet varied = c.fluid;
     for (std::size_t i = 0; i < varied.size(); ++i) varied.mass_kg[i] *= 1 + 0.25 * std::sin(1.7 * i);
     const OperatorCheck nonuniform = check_operator(varied, c.pairs(), {});
-    r.at_most(key + ".nonuniform_mass.operator_vs_assembled", nonuniform.operator_difference, 1e-12,
+    r.at_most_round_off(key + ".nonuniform_mass.operator_vs_assembled", nonuniform.operator_difference, 1e-12,
               "check 1 (docs/validation.md#implicit_pressure) with masses varied by +-25 %");
     const reference::DensitySystem system = reference::assemble_system(varied, c.pairs());
     std::vector<char> all(varied.size(), 1);

@@ -150,7 +150,7 @@ CaseResult run_kernel_moments(const CaseOptions& options) {
     const std::string k = sph::kernel_name(type);
     const ContinuumMoments c = continuum_moments(sph::Kernel(type, 0.02), 50);
     r.at_most(k + ".integral_W_minus_1", std::abs(c.zeroth_minus_one), 1e-5, quadrature);
-    r.at_most(k + ".integral_gradW_times_h", c.first_gradient_max, 1e-5,
+    r.at_most_round_off(k + ".integral_gradW_times_h", c.first_gradient_max, 1e-5,
               "odd integrand on a symmetric grid: zero to round-off, limit as for integral W");
     r.at_least(k + ".min_W", c.min_value, 0.0, "kernels are non-negative by construction");
     r.at_most(k + ".max_W_beyond_h", c.max_value_outside, 0.0, "compact support: exactly zero");
@@ -176,8 +176,8 @@ CaseResult run_kernel_moments(const CaseOptions& options) {
     const LatticeMoments m = lattice_moments(row.type, row.support, 0.0, 1);
     r.near(k + ".sum_VW_minus_1", m.zeroth_minus_one, row.sum_minus_one, 1e-6, lattice_source);
     r.near(k + ".G_diagonal", m.gradient_diagonal, row.g_diagonal, 1e-6, lattice_source);
-    r.at_most(k + ".sum_V_xji_W", m.first_max, 1e-12, "lattice point symmetry: zero to round-off");
-    r.at_most(k + ".G_off_diagonal", m.gradient_off_diagonal_max, 1e-12,
+    r.at_most_round_off(k + ".sum_V_xji_W", m.first_max, 1e-12, "lattice point symmetry: zero to round-off");
+    r.at_most_round_off(k + ".G_off_diagonal", m.gradient_off_diagonal_max, 1e-12,
               "lattice point symmetry: zero to round-off");
     if (row.support == 2 && row.type == sph::KernelType::cubic_spline)
       r.near(k + ".neighbours_incl_self", m.neighbours_including_self, 27, 0,

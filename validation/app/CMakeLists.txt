@@ -30,3 +30,19 @@ add_test(NAME App.SmallSceneRun
   COMMAND ${CMAKE_COMMAND} -E env OMP_WAIT_POLICY=passive sh -c
           "rm -rf '${GSPH_SMALL_SCENE_RUN}' && '$<TARGET_FILE:gsph>' run '${GSPH_SOURCE_DIR}/cases/default.json' -o '${GSPH_SMALL_SCENE_RUN}' --quiet${small_scene_sets} > /dev/null")
 set_tests_properties(App.SmallSceneRun PROPERTIES FIXTURES_SETUP small_scene_run LABELS unit TIMEOUT 300)
+
+# The solver-change gate in CI: the fast cases against the committed baseline; exit 1 on a
+# REGRESSION or a FLAKY check (docs/validation.md#baseline).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/gate_cases.txt gate_cases REGEX "^[a-z]")
+add_test(NAME Gate.FastCasesAgainstCommittedBaseline
+  COMMAND $<TARGET_FILE:gsph> validate --baseline ${GSPH_SOURCE_DIR}/results/validation/metrics.jsonl ${gate_cases})
+set_tests_properties(Gate.FastCasesAgainstCommittedBaseline PROPERTIES LABELS validation TIMEOUT 900
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+# A check known to fail in some members of its ensemble, pinned: the gate must fail through it
+# alone, in no more members than measured (docs/validation.md#baseline).
+add_test(NAME Gate.ConvergenceFlakyRowPinned
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/flaky_pin_test.py $<TARGET_FILE:gsph>
+          ${GSPH_SOURCE_DIR}/results/validation/metrics.jsonl convergence divergence.asymptotic_contraction=2)
+set_tests_properties(Gate.ConvergenceFlakyRowPinned PROPERTIES LABELS validation TIMEOUT 600
+  ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -1,5 +1,6 @@
 gsph_add_test(case_result_test LIBS gsph_validation)
 gsph_add_test(baseline_test LIBS gsph_validation)
+gsph_add_test(comparison_statistics_test LIBS gsph_validation)
 gsph_add_test(ensemble_test LIBS gsph_validation)
 gsph_add_test(refinement_test LIBS gsph_validation)
 gsph_add_test(wall_rest_height_test LIBS gsph_validation)

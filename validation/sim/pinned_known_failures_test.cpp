@@ -22,6 +22,7 @@ void expect_as_pinned(const std::string& case_name) {
   ASSERT_NE(entry, nullptr) << case_name << " is not a registered case";
   const CaseResult run = run_case_guarded(*entry, {});
   std::cout << to_text(run);
+  expect_in_committed_baseline(run);
   expect_all_metrics_pass(judge_known_failure(run, *pins));
 }
 
