@@ -7,10 +7,21 @@ import gsph
 from helpers import run_gsph
 
 
+def member_zero(line):
+    """A `gsph validate --json` line (format 2) without its ensemble fields: member 0's rows."""
+    row = json.loads(line)
+    for key in ("format", "members", "requested_members"):
+        row.pop(key)
+    for m in row["metrics"]:
+        for key in ("member_values", "member_limits", "member_targets"):
+            m.pop(key, None)
+    return row
+
+
 def test_rows_are_gsph_validate_json():
     line = run_gsph("validate", "--json", "kernel_moments").stdout.strip().splitlines()[-1]
     result = gsph.validate("kernel_moments")
-    assert result == json.loads(line)
+    assert result == member_zero(line)
     assert result["case"] == "kernel_moments" and result["passed"] is True
     assert all({"name", "value", "limit", "passed", "source"} <= set(m) for m in result["metrics"])
 

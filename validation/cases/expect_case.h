@@ -26,6 +26,9 @@ inline std::string build_report_dir() {
 inline void expect_in_committed_baseline(const CaseResult& result) {
   bool in_default_run = false;
   for (const CaseEntry& c : all_cases()) in_default_run = in_default_run || (c.name == result.name && c.in_default_run);
+  // A run that diverged has only its ran_to_its_end row (its failure is that check's).
+  for (const Metric& m : result.metrics)
+    if (m.name == "ran_to_its_end") return;
   if (!in_default_run) return;
   const std::string path = std::string(GSPH_SOURCE_DIR) + "/results/validation/metrics.jsonl";
   Baseline committed;
