@@ -101,6 +101,18 @@ std::string short_format(double x) {
   return out.str();
 }
 
+// A row of the baseline that this run lacks (or demoted): a check is a REGRESSION unless the
+// comparison accepts the drop, a reported number is removed.
+void judge_gone(MetricChange& c, bool accepted, const std::string& why) {
+  if (!c.is_check) {
+    c.verdict = Verdict::removed;
+    c.reason = why;
+    return;
+  }
+  c.verdict = accepted ? Verdict::dropped : Verdict::regression;
+  c.reason = why + (accepted ? " (accepted by --accept-dropped)" : "");
+}
+
 // A row of `now` that the baseline does not have (or had as a reported number).
 MetricChange judge_added(MetricChange c, const Rows& now_rows, bool was_reported) {
   c.is_check = any_check(now_rows);
@@ -168,14 +180,9 @@ std::vector<MetricChange> compare_case(const CaseEnsemble& now, const Baseline& 
     c.is_check = any_check(base_rows);
     const bool accepted = options.accepted_drops.count(now.name + "." + name) > 0;
     if (now_any == nullptr || (c.is_check && !any_check(now_rows))) {
-      if (!c.is_check) {
-        c.verdict = Verdict::removed;
-        c.reason = "not in this run";
-      } else {
-        c.verdict = accepted ? Verdict::dropped : Verdict::regression;
-        c.reason = std::string(now_any == nullptr ? "check removed" : "check demoted to reported") +
-                   (accepted ? " (accepted by --accept-dropped)" : "");
-      }
+      judge_gone(c, accepted,
+                 !c.is_check ? "not in this run"
+                             : (now_any == nullptr ? "check removed" : "check demoted to reported"));
       changes.push_back(c);
       continue;
     }
@@ -290,9 +297,7 @@ std::vector<MetricChange> judge_case_not_run(const CaseEnsemble& base, const Com
     c.base_members = static_cast<int>(rows.size());
     c.baseline = rows[0] ? rows[0]->value : std::nan("");
     c.value = std::nan("");
-    const bool accepted = options.accepted_drops.count(base.name + "." + name) > 0;
-    c.verdict = !c.is_check ? Verdict::removed : (accepted ? Verdict::dropped : Verdict::regression);
-    c.reason = std::string("case not run") + (c.is_check && accepted ? " (accepted by --accept-dropped)" : "");
+    judge_gone(c, options.accepted_drops.count(base.name + "." + name) > 0, "case not run");
     changes.push_back(c);
   }
   return changes;
