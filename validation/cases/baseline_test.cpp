@@ -326,7 +326,9 @@ TEST(Baseline, ReadsBackWhatValidateJsonWrites) {
     for (const std::string& name : back.metric_names()) {
       const auto want = e.rows(name)[k], got = back.rows(name)[k];
       ASSERT_EQ(want.has_value(), got.has_value()) << name << " member " << k;
-      if (want) EXPECT_TRUE(same_bits(*want, *got)) << name << " member " << k;
+      if (want) {
+        EXPECT_TRUE(same_bits(*want, *got)) << name << " member " << k;
+      }
     }
   std::filesystem::remove(path);
 }
