@@ -148,6 +148,11 @@ int run_run(const RunCommandOptions& options) {
   std::optional<output::PngFrameSink> png;
   if (run_case.render.enabled) {
     png.emplace(run_case.render, std::filesystem::path(case_file).parent_path().string());
+    const sim::CaseSettings& simulated = simulation.settings();  // with the scene's r
+    png->set_fidelity_fluid({.kernel = simulated.fluid.kernel,
+                             .support_radius_m = simulation.kernel().support_radius_m(),
+                             .rest_density_kg_m3 = simulated.fluid.rest_density_kg_m3},
+                            simulated.fluid.particle_radius_m);
     run_options.sinks.push_back(&*png);
   }
   run_options.sinks.push_back(&archive);

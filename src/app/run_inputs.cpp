@@ -32,7 +32,7 @@ void require_scene_file(const std::string& path, const std::string& source, cons
 const std::vector<std::string>& run_directory_entries() {
   static const std::vector<std::string> names = {
       "case.json", "stats.csv", "residual_history.csv", "summary.json", "run.h5",
-      "run_frames", "vtk",      "frames",               "frames.mp4"};
+      "run_frames", "vtk",      "frames",               "frames.mp4", "fidelity.csv"};
   return names;
 }
 

@@ -14,5 +14,7 @@ add_library(gsph_gaussian
   initial_relaxation.cpp
   scene_placement.cpp
   oversized_gaussians.cpp
+  shape_statistics.cpp
+  covariance_models.cpp
 )
 target_link_libraries(gsph_gaussian PUBLIC gsph_core gsph_sph PRIVATE nanoflann::nanoflann)

@@ -8,6 +8,7 @@
 #include "core/enum_names.h"
 #include "core/particle_set.h"
 #include "core/settings_fields.h"
+#include "gaussian/covariance_models.h"
 #include "gaussian/covariance_stretch_limit.h"
 #include "gaussian/velocity_gradient.h"
 #include "sph/kernels.h"
@@ -38,6 +39,8 @@ struct CovarianceSettings {
   // Keep the accumulated deformation F_i = A_n ... A_1 (for rotating SH with the flow).
   bool track_deformation = false;
   CovarianceStretchLimit stretch_limit;  // applied by the simulation after each update
+  // What Sigma follows besides the flow update (covariance_models.h); "flow" is the paper's alone.
+  CovarianceModelSettings shape;
 };
 
 template <class V>
@@ -56,6 +59,13 @@ void visit_fields(V& v, CovarianceSettings& s) {
   v.boolean("track_deformation", s.track_deformation,
             "accumulate F = product of step matrices (SH rotation with the flow)");
   v.section("stretch_limit", s.stretch_limit);
+  v.choice("model", s.shape.model, kCovarianceModelNames,
+           "flow (the paper's update) | relax_to_isotropic | yu_turk | relax_to_yu_turk");
+  v.number("relaxation_time_s", s.shape.relaxation_time_s, Range::positive(),
+           "s; tau of the relaxing models");
+  v.number("isotropic_axis_over_support_radius", s.shape.isotropic_axis_over_support_radius,
+           Range::open(0, 10), "s / h of the isotropic Sigma = s^2 I (0.25 = r)");
+  v.section("yu_turk", s.shape.yu_turk);
 }
 
 // The step matrix A for one particle, or nothing if the matrix to invert is singular

@@ -112,7 +112,8 @@ ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settin
   for (std::size_t n = 0; n < out.size(); ++n) out.seeded[n] = 0;
   rep.surface_kept = out.size();
 
-  // Seeds copy SH colour and opacity from their nearest surface Gaussian (the paper).
+  // Seeds copy SH colour and opacity from their nearest surface Gaussian (the paper), or take the
+  // opacity-weighted mean of the nearest outer ones (seed_appearance).
   Index next_id = 0;
   for (Index id : surface.id) next_id = std::max(next_id, Index(id + 1));
   const double r_iso = settings.isotropic_radius_factor * r;
@@ -121,16 +122,45 @@ ParticleSet fill_scene(const ParticleSet& surface, const FillingSettings& settin
   out.resize(first + seeds.size());
   std::vector<Index> source(seeds.size());
   const long n_seeds = long(seeds.size());
+  // No outer Gaussian (every one buried): only the nearest rule has a source.
+  const bool outer_mean = settings.seed_appearance == SeedAppearance::outer_mean && outer.size() > 0;
+  const ParticleSet& appearance = outer_mean ? outer : surface;  // what `source` indexes
+  if (!outer_mean) {
 #pragma omp parallel for schedule(static)
-  for (long s = 0; s < n_seeds; ++s) source[s] = tree.nearest_one(seeds[s]).index;
+    for (long s = 0; s < n_seeds; ++s) source[s] = tree.nearest_one(seeds[s]).index;
+  } else if (n_seeds > 0) {
+    const PointKdTree outer_tree(outer.position_m);
+    const std::size_t k = std::size_t(settings.k_neighbors);
+#pragma omp parallel for schedule(static)
+    for (long s = 0; s < n_seeds; ++s) {
+      std::vector<Neighbor> near;
+      outer_tree.nearest(seeds[s], k, near);
+      const std::size_t i = first + std::size_t(s);
+      std::vector<double> mean(block, 0.0);
+      double weight = 0, weighted_opacity = 0;
+      for (const Neighbor& n : near) {
+        const double o = outer.opacity[n.index];
+        weight += o;
+        weighted_opacity += o * o;
+        for (std::size_t c = 0; c < block; ++c) mean[c] += o * outer.sh_coefficients[n.index * block + c];
+      }
+      // Opacities are > 0.02 after preparation's cull; guard a scene that kept zeros.
+      if (!(weight > 0)) weight = 1;
+      out.opacity[i] = weighted_opacity / weight;
+      for (std::size_t c = 0; c < block; ++c) out.sh_coefficients[i * block + c] = float(mean[c] / weight);
+      source[s] = near.front().index;  // its F, below
+    }
+  }
   for (std::size_t s = 0; s < seeds.size(); ++s) {
     const std::size_t i = first + s;
     out.position_m[i] = seeds[s];
     out.covariance_m2[i] = r_iso * r_iso * Mat3::Identity();  // Sigma0 = r_iso^2 I (the paper)
-    out.opacity[i] = surface.opacity[source[s]];
-    std::copy_n(surface.sh_coefficients.begin() + source[s] * block, block,
-                out.sh_coefficients.begin() + i * block);
-    if (!surface.deformation.empty()) out.deformation[i] = surface.deformation[source[s]];
+    if (!outer_mean) {
+      out.opacity[i] = surface.opacity[source[s]];
+      std::copy_n(surface.sh_coefficients.begin() + source[s] * block, block,
+                  out.sh_coefficients.begin() + i * block);
+    }
+    if (!appearance.deformation.empty()) out.deformation[i] = appearance.deformation[source[s]];
     out.id[i] = next_id + Index(s);
     out.seeded[i] = 1;
   }

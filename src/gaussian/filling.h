@@ -23,6 +23,13 @@ enum class FillMode { none, paper, solid };
 inline constexpr EnumName<FillMode> kFillModeNames[] = {
     {"none", FillMode::none}, {"paper", FillMode::paper}, {"solid", FillMode::solid}};
 
+// What a seed copies its SH colour and opacity from. nearest: the nearest input Gaussian, buried
+// ones included (the paper's rule as written; a buried Gaussian was never seen in training and
+// is often dark or faint). outer_mean: the opacity-weighted mean of the k_neighbors nearest outer
+// Gaussians (solid mode's outer surface; every Gaussian in the other modes): the colour and
+// opacity the trained render shows there.
+enum class SeedAppearance { nearest, outer_mean };
+
 struct FillingSettings {
   FillMode mode = FillMode::solid;
   double grid_spacing_factor = 4.0;    // opacity-grid spacing / r (the paper: 4r)
@@ -35,6 +42,7 @@ struct FillingSettings {
   SurfaceSubsampling subsampling = SurfaceSubsampling::voxel;  // one per 2r cell, most opaque
   double keep_fraction = 0.4;          // random_fraction: share kept (the paper's code: 40 %)
   int seed = 0;                        // random_fraction: seed of the generator
+  SeedAppearance seed_appearance = SeedAppearance::outer_mean;  // docs/findings/rendering_fidelity.md
 };
 
 template <class V>
@@ -55,6 +63,10 @@ void visit_fields(V& v, FillingSettings& s) {
            "none | voxel (most opaque per 2r cell) | random_fraction (the paper's code)");
   v.number("keep_fraction", s.keep_fraction, Range::closed(0, 1), "share of surface Gaussians");
   v.integer("seed", s.seed, Range::closed(0, 2147483647), "random_fraction seed");
+  v.choice("seed_appearance", s.seed_appearance,
+           {{"nearest", SeedAppearance::nearest}, {"outer_mean", SeedAppearance::outer_mean}},
+           "seeds' SH and opacity: nearest input Gaussian (the paper) | opacity-weighted mean of the "
+           "k_neighbors nearest outer ones");
 }
 
 struct FillReport {

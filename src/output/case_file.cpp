@@ -26,6 +26,9 @@ RunCase read_run_case(const nlohmann::json& root, const std::string& file) {
                      "\"none\" or \"first_frame\" with boundary.model = \"none\" (no container "
                      "to fit the orbit to)",
                      "\"container\"");
+  if (c.render.fidelity.enabled && !c.render.enabled)
+    throw InputError(file, "render.fidelity.enabled",
+                     "false unless render.enabled is true (fidelity.csv measures the PNG frames)", "true");
   return c;
 }
 

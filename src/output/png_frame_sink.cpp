@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "core/errors.h"
 #include "io/atomic_file.h"
@@ -23,6 +24,29 @@ namespace gsph::output {
 
 PngFrameSink::PngFrameSink(render::RenderSettings settings, std::string case_directory, std::string ffmpeg)
     : settings_(std::move(settings)), case_directory_(std::move(case_directory)), ffmpeg_(std::move(ffmpeg)) {}
+
+void PngFrameSink::set_fidelity_fluid(const render::FluidVolumeField& field, double particle_radius_m) {
+  fidelity_field_ = field;
+  fidelity_particle_radius_m_ = particle_radius_m;
+}
+
+const std::string& fidelity_csv_header() {
+  static const std::string header =
+      "png_frame,step,time_s,width_px,height_px,covered_px,fluid_px,both_px,iou,covered_outside_fraction,"
+      "fluid_uncovered_fraction,axis_ratio_ge_3_9_fraction,axis_ratio_ge_2_fraction,"
+      "median_largest_axis_over_r";
+  return header;
+}
+
+std::string fidelity_csv_row(int png_index, const sim::FrameInfo& frame, const render::FrameFidelity& f) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%d,%ld,%.17g,%d,%d,%zu,%zu,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
+                png_index, frame.step, frame.time_s, f.width_px, f.height_px, f.masks.covered_px, f.masks.fluid_px, f.masks.both_px,
+                f.masks.iou, f.masks.covered_outside_fraction, f.masks.fluid_uncovered_fraction,
+                f.shapes.ratio_at_least_3_9_fraction, f.shapes.ratio_at_least_2_fraction,
+                f.shapes.median_largest_axis_over_r);
+  return line;
+}
 
 namespace {
 std::string frame_file(const std::string& frames_dir, int index) {
@@ -71,6 +95,17 @@ void PngFrameSink::begin(const sim::RunInfo& info) {
   if (settings_.camera.kind == render::CameraKind::orbit &&
       settings_.camera.fit_orbit == render::OrbitFit::first_frame && !frame_paths_.empty())
     fit_orbit_to(io::read_frame(run_dir_ + "/run.h5", 0).position_m);
+  if (settings_.fidelity.enabled) {
+    // The rows of the PNGs before the checkpoint, as the interrupted run wrote them.
+    std::ifstream in(std::filesystem::path(run_dir_) / "fidelity.csv");
+    std::string line;
+    std::getline(in, line);  // header
+    while (fidelity_rows_.size() < frame_paths_.size() && std::getline(in, line)) fidelity_rows_.push_back(line);
+    if (fidelity_rows_.size() != frame_paths_.size())
+      throw InputError(run_dir_ + "/fidelity.csv", "--resume",
+                       "a row for each of the " + std::to_string(frame_paths_.size()) + " PNG frames before the checkpoint",
+                       std::to_string(fidelity_rows_.size()) + " rows");
+  }
 }
 
 void PngFrameSink::write_frame(const sim::FrameInfo& frame, const ParticleSet& fluid,
@@ -88,6 +123,17 @@ void PngFrameSink::write_frame(const sim::FrameInfo& frame, const ParticleSet& f
   render::write_png(path, image, settings_.alpha_channel);
   frame_paths_.push_back(path);
   frame_times_s_.push_back(frame.time_s);
+  if (settings_.fidelity.enabled) {
+    GSPH_CHECK(fidelity_particle_radius_m_ > 0, "set_fidelity_fluid before the first frame");
+    render::FluidVolumeField field = fidelity_field_;
+    field.level = settings_.fidelity.surface_level;
+    const render::FrameFidelity fidelity = render::measure_fidelity(
+        fluid, camera, image, field, settings_.fidelity.coverage_threshold, fidelity_particle_radius_m_);
+    fidelity_rows_.push_back(fidelity_csv_row(index, frame, fidelity));
+    std::string csv = fidelity_csv_header() + "\n";
+    for (const std::string& row : fidelity_rows_) csv += row + "\n";
+    io::write_file_atomically((std::filesystem::path(run_dir_) / "fidelity.csv").string(), csv);
+  }
 }
 
 void PngFrameSink::finish(const sim::RunRecord& /*record*/) {

@@ -2,6 +2,8 @@
 // the run's output frames) and at the run's last frame it rasterises the fluid's Gaussians into
 // DIR/frames/NNNN.png, and at the end assembles DIR/frames.mp4 with ffmpeg at the simulation's
 // frame rate when ffmpeg is installed. A resumed run numbers on as the uninterrupted run does.
+// With render.fidelity.enabled each PNG frame is also measured (render/fidelity.h) into
+// DIR/fidelity.csv, one row per PNG.
 #pragma once
 #include <optional>
 #include <string>
@@ -25,6 +27,8 @@ class PngFrameSink : public sim::FrameSink {
   // the last frame. A resumed run replays this rule over RunInfo::resumed_frames and fits a
   // first_frame orbit to the archive's frame 0.
   const char* name() const override { return "png"; }
+  // The fluid's constants the fidelity measure needs (render.fidelity.enabled); set before begin().
+  void set_fidelity_fluid(const render::FluidVolumeField& field, double particle_radius_m);
   void write_frame(const sim::FrameInfo& frame, const ParticleSet& fluid,
                    const sph::BoundaryParticles* boundary) override;
   void finish(const sim::RunRecord& record) override;
@@ -46,7 +50,14 @@ class PngFrameSink : public sim::FrameSink {
   std::vector<std::string> frame_paths_;
   std::vector<double> frame_times_s_;
   std::string video_note_;
+  render::FluidVolumeField fidelity_field_;
+  double fidelity_particle_radius_m_ = 0;
+  std::vector<std::string> fidelity_rows_;  // fidelity.csv without its header, one per PNG
 };
+
+// The header line of fidelity.csv (without newline) and one row.
+const std::string& fidelity_csv_header();
+std::string fidelity_csv_row(int png_index, const sim::FrameInfo& frame, const render::FrameFidelity& f);
 
 // The orbit with centre and radius such that the box [lo, hi] is in view
 // (render.camera.fit_orbit = "container").

@@ -6,6 +6,7 @@
 #include "core/settings_fields.h"
 #include "render/camera.h"
 #include "render/color_correction.h"
+#include "render/fidelity.h"
 #include "render/rasterizer.h"
 
 namespace gsph::render {
@@ -51,6 +52,7 @@ struct RenderSettings {
   bool video = true;              // frames.mp4 via ffmpeg at the end, when ffmpeg is installed
   CameraSettings camera;
   ColorCorrectionSettings color_correction;  // raw SH by default; the paper corrects per scene
+  FidelitySettings fidelity;  // fidelity.csv: each PNG frame's coverage against the SPH surface
 };
 
 template <class V>
@@ -64,6 +66,7 @@ void visit_fields(V& v, RenderSettings& s) {
   v.boolean("video", s.video, "assemble frames.mp4 with ffmpeg when it is installed");
   v.section("camera", s.camera);
   v.section("color_correction", s.color_correction);
+  v.section("fidelity", s.fidelity);
 }
 
 // An up vector the orbit camera can normalise: finite and of length at least 1e-6 (a shorter one,

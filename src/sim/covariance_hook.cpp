@@ -6,9 +6,13 @@ namespace gsph::sim {
 
 PostStepHook covariance_update_hook(const gaussian::CovarianceSettings& settings) {
   return [settings](const PostStepContext& context) {
-    const gaussian::CovarianceUpdateReport report = gaussian::advance_covariances(
-        context.fluid, context.neighbors.fluid, context.kernels.fluid_grad_w,
-        context.kernel.support_radius_m(), context.dt_s, settings);
+    const double h = context.kernel.support_radius_m();
+    gaussian::CovarianceUpdateReport report;
+    // Yu & Turk's Sigma has no memory: the flow update would be overwritten (F is still tracked).
+    if (settings.shape.model != gaussian::CovarianceModel::yu_turk || settings.track_deformation)
+      report = gaussian::advance_covariances(context.fluid, context.neighbors.fluid,
+                                             context.kernels.fluid_grad_w, h, context.dt_s, settings);
+    gaussian::apply_covariance_model(context.fluid, context.neighbors.fluid, h, context.dt_s, settings.shape);
     context.stats.stretch_limited = static_cast<long>(report.stretch_limited);
     if (report.singular > 0)
       std::fprintf(stderr,

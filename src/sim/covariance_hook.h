@@ -10,7 +10,8 @@ namespace gsph::sim {
 // Runs gaussian::advance_covariances on the step's fluid, neighbour lists and stored pair
 // gradients as the PostStepContext hands them over (its comment says to which positions they
 // belong), with the stretch limit against the Sigma before the step in the same pass. A singular
-// step matrix is reported on stderr (step, count, first particle) and Sigma kept there.
+// step matrix is reported on stderr (step, count, first particle) and Sigma kept there. Then the
+// covariance model's own step (gaussian/covariance_models.h; none for the paper's "flow").
 PostStepHook covariance_update_hook(const gaussian::CovarianceSettings& settings);
 
 }  // namespace gsph::sim

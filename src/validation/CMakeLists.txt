@@ -35,6 +35,8 @@ add_library(gsph_validation
   covariance_rotation.cpp
   covariance_stretch.cpp
   covariance_dynamic.cpp
+  covariance_models.cpp
+  fidelity_sphere.cpp
   shear_mode_lattice_rate.cpp
   viscous_shear_wave.cpp
 )

@@ -1,5 +1,6 @@
 #include "validation/case_result.h"
 #include "validation/covariance_dynamic.h"
+#include "validation/covariance_models.h"
 #include "validation/covariance_rotation.h"
 #include "validation/covariance_shear.h"
 #include "validation/covariance_stretch.h"
@@ -8,6 +9,7 @@
 #include "validation/implicit_pressure.h"
 #include "validation/convergence.h"
 #include "validation/dam_break.h"
+#include "validation/fidelity_sphere.h"
 #include "validation/free_fall.h"
 #include "validation/hydrostatic.h"
 #include "validation/kernel_moments.h"
@@ -68,6 +70,10 @@ const std::vector<CaseEntry>& all_cases() {
        run_covariance_stretch},
       {"covariance_dynamic", "det Sigma / det Sigma0 after a small dam break, three integrators",
        run_covariance_dynamic},
+      {"covariance_models", "relaxation (Oldroyd-B), Yu & Turk kernels and their blend: closed forms",
+       run_covariance_models},
+      {"fidelity_sphere", "a ball of particles at rest: SPH surface and rendered coverage between discs",
+       run_fidelity_sphere},
       {"refinement_hydrostatic", "hydrostatic pressure error at 8-14 particles across: its order",
        run_refinement_hydrostatic, false},
       {"refinement_dam_break", "dam-break front and height errors at 15-30 across: their orders",

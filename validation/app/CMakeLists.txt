@@ -15,6 +15,8 @@ set_tests_properties(FullDisk.ClearErrorAndArchiveStaysReadable PROPERTIES LABEL
 # `gsph render` and `gsph fill` from their command lines: flag ranges, output paths, SH rotation.
 gsph_add_test(command_inputs_test LIBS gsph_commands)
 gsph_add_test(run_command_test LIBS gsph_commands)
+# The fluid is the same for every covariance model (gaussian/covariance_models.h).
+gsph_add_test(covariance_model_runs_test LIBS gsph_commands gsph_validation)
 
 # `gsph validate --baseline/--ensemble`: verdicts and exit status end to end on a fast case.
 gsph_add_test(validate_command_test LIBS gsph_commands)

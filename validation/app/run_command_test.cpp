@@ -37,7 +37,7 @@ std::string read_bytes(const std::string& path) {
 }
 
 // The small dam break at r = 1 cm: 2e-3 s steps (the CFL step's cap), a frame every 5 steps, a
-// PNG every 10 steps with the orbit fitted to the first frame.
+// PNG every 10 steps with the orbit fitted to the first frame, each measured into fidelity.csv.
 RunCommandOptions short_run(const std::string& output_dir, double end_time_s = 0.05) {
   RunCommandOptions o;
   o.case_file = kSmallDamBreak;
@@ -46,7 +46,7 @@ RunCommandOptions short_run(const std::string& output_dir, double end_time_s = 0
   o.overrides = {"fluid.particle_radius_m=0.01", "time.end_time_s=" + std::to_string(end_time_s),
                  "output.frame_interval_steps=5", "render.enabled=true", "render.width_px=32",
                  "render.height_px=24", "render.frame_interval_steps=10",
-                 "render.camera.fit_orbit=first_frame"};
+                 "render.camera.fit_orbit=first_frame", "render.fidelity.enabled=true"};
   return o;
 }
 

@@ -3,6 +3,8 @@
 // evaluation, the flood fill on a hand-made band, the subsampling rules and the seed attributes.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -126,7 +128,9 @@ TEST(Filling, SeedsCopyTheirNearestSurfaceGaussianAndAreIsotropic) {
   const validation::TestShape shape = validation::sphere_shell(0.5, 0.02);
   const double r = 0.02;
   FillReport report;
-  const ParticleSet out = fill_scene(shape.surface, FillingSettings{}, r, &report);
+  FillingSettings settings;
+  settings.seed_appearance = SeedAppearance::nearest;
+  const ParticleSet out = fill_scene(shape.surface, settings, r, &report);
   ASSERT_GT(report.seeded, 0u);
   EXPECT_EQ(out.size(), report.surface_kept + report.seeded);
   const PointKdTree tree(shape.surface.position_m);
@@ -142,6 +146,60 @@ TEST(Filling, SeedsCopyTheirNearestSurfaceGaussianAndAreIsotropic) {
     for (int c = 0; c < 3; ++c) EXPECT_EQ(out.sh_coefficients[3 * i + c], shape.surface.sh_coefficients[3 * src + c]);
     EXPECT_GE(out.id[i], shape.surface.size());
   }
+}
+
+// outer_mean: a seed's SH and opacity are the opacity-weighted mean over its k nearest outer
+// Gaussians; dark, faint Gaussians buried inside the shell (a trained scene's interior) colour
+// no seed, while the nearest rule hands their colour to the seeds around them.
+TEST(Filling, SeedsTakeTheOpacityWeightedMeanOfTheNearestOuterGaussians) {
+  validation::TestShape shape = validation::sphere_shell(0.5, 0.02);
+  const std::size_t shell = shape.surface.size();
+  for (std::size_t i = 0; i < shell; ++i) {  // a colour gradient and varied opacities over the shell
+    shape.surface.opacity[i] = 0.3 + 0.6 * double(i % 7) / 6;
+    shape.surface.sh_coefficients[3 * i] = float(shape.surface.position_m[i].x());
+  }
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  for (int k = 0; k < 400; ++k) {  // buried: well inside the shell, dark and faint
+    Vec3 x;
+    do x = Vec3(unit(rng), unit(rng), unit(rng)) * 0.35; while (x.norm() > 0.35);
+    const std::size_t i = shape.surface.size();
+    shape.surface.append_from(shape.surface, 0);
+    shape.surface.position_m[i] = x;
+    shape.surface.opacity[i] = 0.05;
+    for (int c = 0; c < 3; ++c) shape.surface.sh_coefficients[3 * i + c] = -1.7f;
+    shape.surface.id[i] = Index(i);
+  }
+  const double r = 0.02;
+  FillingSettings settings;
+  FillReport report;
+  const ParticleSet out = fill_scene(shape.surface, settings, r, &report);
+  ASSERT_EQ(report.buried_dropped, 400u);
+  std::vector<Vec3> shell_points(shape.surface.position_m.begin(), shape.surface.position_m.begin() + shell);
+  const PointKdTree tree(shell_points);
+  std::size_t seeds = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!out.seeded[i]) continue;
+    ++seeds;
+    std::vector<Neighbor> near;
+    tree.nearest(out.position_m[i], std::size_t(settings.k_neighbors), near);
+    double w = 0, wo = 0, c0 = 0;
+    for (const Neighbor& n : near) {
+      const double o = shape.surface.opacity[n.index];
+      w += o;
+      wo += o * o;
+      c0 += o * shape.surface.sh_coefficients[3 * n.index];
+    }
+    EXPECT_NEAR(out.opacity[i], wo / w, 1e-12);
+    EXPECT_NEAR(out.sh_coefficients[3 * i], c0 / w, 1e-6);  // stored as float
+    EXPECT_GT(out.sh_coefficients[3 * i + 1], -1.0f) << "a buried Gaussian's colour";
+  }
+  EXPECT_GT(seeds, 1000u);
+  settings.seed_appearance = SeedAppearance::nearest;
+  const ParticleSet nearest = fill_scene(shape.surface, settings, r, &report);
+  std::size_t dark = 0;
+  for (std::size_t i = 0; i < nearest.size(); ++i) dark += nearest.seeded[i] && nearest.sh_coefficients[3 * i + 1] < -1.0f;
+  EXPECT_GT(dark, 100u) << "the nearest rule copies buried colours";
 }
 
 TEST(Filling, NoneModeKeepsOnlyTheSubsampledSurface) {

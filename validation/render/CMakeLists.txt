@@ -10,3 +10,7 @@ gsph_add_test(splat_test LIBS gsph_render SANITIZE)
 if(TARGET gsph_output)
   gsph_add_test(png_frame_sink_test LIBS gsph_output)
 endif()
+# The fidelity measure and its validation case (src/validation/fidelity_sphere.cpp).
+if(TARGET gsph_validation)
+  gsph_add_test(fidelity_test LIBS gsph_validation SANITIZE)
+endif()
