@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Measures the rendering fidelity (docs/findings/rendering_fidelity.md) of covariance models and
-# looks over whole runs: each variant is a `gsph run` of cases/default.json at 320 x 240 with
-# render.fidelity.enabled and a PNG every 10 steps; every given trained scene runs the same way
-# with scene.prepare.up=-y and --scene-across particles across (100). Keeps case.json, stats.csv, summary.json,
-# fidelity.csv and the frames (the VTK series and the archive are deleted), then writes the table
-# (stdout, and results/fidelity.md with the default case's fidelity.csv files in results/fidelity/
-# when --results is given).
-#   scripts/fidelity_study.sh [-o DIR] [--end S] [--scene-end S] [--variants "a b ..."] [--results]
+# looks over whole runs: each variant is a `gsph run` of cases/default.json at its 640 x 480 (or
+# --width W, 3/4 W high) with render.fidelity.enabled and a PNG every 10 steps; every given
+# trained scene runs the same way with scene.prepare.up=-y and --scene-across particles across
+# (100). Keeps case.json, stats.csv, summary.json, fidelity.csv and the frames (the VTK series and
+# the archive are deleted), then writes the table (stdout; with --results also results/fidelity.md,
+# the default case's fidelity.csv files in results/fidelity/ and its montage).
+#   scripts/fidelity_study.sh [-o DIR] [--end S] [--scene-end S] [--variants "a b ..."] [--width W] [--results]
 #                             [--scene A.ply ...] [--scene-across N]
 # Variants: paper (the implicit-Euler flow update and the nearest-seed colour rule, as the paper),
 # the stretch limit's anisotropy 2 or cap 1.5 r, relaxation toward r^2 I (tau 50 or 10 ms), Yu & Turk,
@@ -14,10 +14,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
-out=runs/fidelity end=0.6 scene_end=0.5 scene_across=100 write_results=0
+out=runs/fidelity end=0.6 scene_end=0.5 scene_across=100 width=640 write_results=0
 variants="paper flow_anisotropy_2 flow_cap_1.5r relax_isotropic_50ms relax_isotropic_10ms yu_turk relax_yu_turk_20ms default"
 scenes=()
-usage() { sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+usage() { sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
     -o) out=${2:?-o needs a directory}; shift 2 ;;
@@ -25,6 +25,7 @@ while [ $# -gt 0 ]; do
     --scene-end) scene_end=${2:?--scene-end needs seconds}; shift 2 ;;
     --variants) variants=${2:?--variants needs names}; shift 2 ;;
     --results) write_results=1; shift ;;
+    --width) width=${2:?--width needs pixels}; shift 2 ;;
     --scene-across) scene_across=${2:?--scene-across needs a count}; shift 2 ;;
     --scene) scenes+=("${2:?--scene needs a .ply}"); shift 2 ;;
     -h|--help) usage ;;
@@ -54,7 +55,7 @@ run_one() {  # name end extra-sets...
   shift 2
   echo "fidelity_study: $dir" >&2
   build/src/app/gsph run cases/default.json -o "$dir" --overwrite --quiet \
-    --set render.width_px=320 --set render.height_px=240 --set render.frame_interval_steps=10 \
+    --set "render.width_px=$width" --set "render.height_px=$((width * 3 / 4))" --set render.frame_interval_steps=10 \
     --set render.video=false --set render.fidelity.enabled=true --set "time.end_time_s=$end_s" "$@" >/dev/null
   rm -rf "$dir/vtk" "$dir/run_frames" "$dir/run.h5"
   dirs+=("$dir")
@@ -78,7 +79,7 @@ if [ "$write_results" -eq 1 ]; then
   {
     echo "# Rendering fidelity of the covariance models"
     echo
-    echo "\`scripts/fidelity_study.sh --results\` (cases/default.json to ${end} s, 320 x 240, a PNG every 10 steps;"
+    echo "\`scripts/fidelity_study.sh --results\` (cases/default.json to ${end} s, ${width} x $((width * 3 / 4)), a PNG every 10 steps;"
     echo "variants and findings: docs/findings/rendering_fidelity.md). Per-frame figures: results/fidelity/."
     echo
     /usr/bin/python3 scripts/fidelity_table.py "${default_dirs[@]}" --csv-dir results/fidelity

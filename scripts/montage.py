@@ -46,7 +46,7 @@ def main():
                 label, float(frame["time_s"]), float(frame["iou"]),
                 100 * float(frame["covered_outside_fraction"])), fontsize=8)
     fig.tight_layout()
-    fig.savefig(args.out, dpi=100)
+    fig.savefig(args.out, dpi=72)
 
 
 if __name__ == "__main__":
