@@ -41,6 +41,13 @@ add_test(NAME Gate.FastCasesAgainstCommittedBaseline
 set_tests_properties(Gate.FastCasesAgainstCommittedBaseline PROPERTIES LABELS validation TIMEOUT 900
   ENVIRONMENT OMP_WAIT_POLICY=passive)
 
+# The viscosity's gate (docs/validation.md#gate-rates): viscous_shear_wave alone, about 2 min for
+# its 9 members, beside the fast cases rather than after them.
+add_test(NAME Gate.ViscousShearWaveAgainstCommittedBaseline
+  COMMAND $<TARGET_FILE:gsph> validate --baseline ${GSPH_SOURCE_DIR}/results/validation/metrics.jsonl viscous_shear_wave)
+set_tests_properties(Gate.ViscousShearWaveAgainstCommittedBaseline PROPERTIES LABELS validation TIMEOUT 900
+  ENVIRONMENT OMP_WAIT_POLICY=passive)
+
 # A check known to fail in some members of its ensemble, pinned: the gate must fail through it
 # alone, in no more members than measured (docs/validation.md#baseline).
 add_test(NAME Gate.ConvergenceFlakyRowPinned
