@@ -27,6 +27,11 @@ sim::CaseSettings dam_break() {
   return s;
 }
 
+// det Sigma in extended precision (x87 long double, eps 5.4e-20). In double, the cofactor sums of
+// a Sigma with cond ~1e7 cancel: that evaluation error reached 36x the update's round-off bound,
+// and 0.07x in extended precision (docs/validation.md#covariance_dynamic).
+long double extended_determinant(const Mat3& a) { return a.cast<long double>().determinant(); }
+
 double quantile(std::vector<double> values, double q) {
   std::sort(values.begin(), values.end());
   const std::size_t k = static_cast<std::size_t>(q * (values.size() - 1) + 0.5);
@@ -95,11 +100,11 @@ CaseResult run_covariance_dynamic(const CaseOptions& options) {
     double min_eigenvalue_ratio = 1e300, worst_log_det_error = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const Mat3& s = copies[k].covariance_m2[i];
-      ratios[k].push_back(s.determinant() / initial[i].determinant());
+      const long double det_ratio = extended_determinant(s) / extended_determinant(initial[i]);
+      ratios[k].push_back(double(det_ratio));
       const double round_off = std::numeric_limits<double>::epsilon() * summed_condition[k][i];
       worst_log_det_error = std::max(
-          worst_log_det_error,
-          std::abs(std::log(ratios[k].back()) - expected_log_det[k][i]) / round_off);
+          worst_log_det_error, std::abs(double(std::log(det_ratio)) - expected_log_det[k][i]) / round_off);
       const double lambda_min = Eigen::SelfAdjointEigenSolver<Mat3>(s).eigenvalues().minCoeff();
       min_eigenvalue_ratio = std::min(min_eigenvalue_ratio, lambda_min / initial[i].trace());
     }

@@ -6,6 +6,7 @@
 #include "core/errors.h"
 #include "io/case_reader.h"
 #include "sim/simulation.h"
+#include "sph/time_step.h"
 #include "validation/case_files.h"
 #include "validation/ensemble.h"
 
@@ -53,6 +54,29 @@ FreeFallMetrics measure_free_fall(double position_jitter_m) {
   return m;
 }
 
+// The CFL step in free fall. The step rule predicts each particle's end-of-step speed as
+// |v + dt_prev a| (sph/time_step.cpp); falling and speeding up, dt <= dt_prev, so the prediction
+// bounds the realised |v + dt g| and no step needs a retake. The margin is (dt g / |v|)^2, at least
+// 1.2e-6 here: a step rule whose constant is too large by more than that is retaken every step.
+CflFallMetrics measure_cfl_free_fall() {
+  const sim::CaseSettings shipped = load_shipped_case("free_fall");
+  sim::FluidBlockSettings block = shipped.fluid_blocks.at(0);
+  block.velocity_m_s = Vec3(0, 0, -5);  // above 0.4 * 2r / max_dt = 4 m/s: the CFL bound binds
+  nlohmann::json array = nlohmann::json::array({io::write_settings(block)});
+  const sim::CaseSettings settings = load_shipped_case(
+      "free_fall", {"fluid_blocks=" + array.dump(), "time.mode=cfl", "time.max_dt_s=1e-3", "time.end_time_s=0.1"});
+  sim::Simulation simulation(settings, ensemble_start(settings));
+  CflFallMetrics m;
+  while (simulation.time_s() < settings.time.end_time_s * (1 - 1e-12)) {
+    const sim::StepStats& stats = simulation.step();
+    ++m.steps;
+    m.retakes += stats.step_retries;
+    m.cfl_limited_steps += stats.dt_s < settings.time.step.max_dt_s ? 1 : 0;
+    m.max_cfl_over_bound = std::max(m.max_cfl_over_bound, stats.cfl_number / sph::cfl_bound(settings.time.step));
+  }
+  return m;
+}
+
 CaseResult run_free_fall(const CaseOptions&) {
   CaseResult r;
   r.name = "free_fall";
@@ -84,6 +108,15 @@ CaseResult run_free_fall(const CaseOptions&) {
   r.at_most("jittered.max_rms_speed_relative_to_com_m_s", jittered.max_rms_relative_speed_m_s,
             std::sqrt(3.0) * jitter / dt,
             "derivation: overlap removed within one step, speed <= sqrt(3) jitter / dt");
+  const CflFallMetrics cfl = measure_cfl_free_fall();
+  r.at_least("cfl.cfl_limited_step_fraction", double(cfl.cfl_limited_steps) / double(cfl.steps), 1,
+             "premise: from 5 m/s down every step is below max_dt = 1e-3 s (the bound binds above 4 m/s)");
+  r.at_most("cfl.retaken_attempts", double(cfl.retakes), 0,
+            "derivation: in free fall the step rule's predicted speed |v + dt_prev g| bounds the realised "
+            "|v + dt g| (margin (dt g / v)^2, at least 1.2e-6 here); catches a step constant too large by more "
+            "(docs/validation.md#free_fall)");
+  r.report("cfl.steps", double(cfl.steps), "CFL steps to 0.1 s");
+  r.report("cfl.max_cfl_number_over_bound", cfl.max_cfl_over_bound, "accepted steps");
   return r;
 }
 

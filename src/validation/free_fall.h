@@ -13,6 +13,15 @@ struct FreeFallMetrics {
   double com_speed_m_s = 0;               // |v_com| at the end
 };
 
+// The CFL-stepped fall (measure_cfl_free_fall): steps, retaken attempts, steps below max_dt.
+struct CflFallMetrics {
+  long steps = 0;
+  long retakes = 0;
+  long cfl_limited_steps = 0;
+  double max_cfl_over_bound = 0;  // largest accepted CFL number over the bound
+};
+CflFallMetrics measure_cfl_free_fall();
+
 // position_jitter_m: uniform per-coordinate jitter of the initial lattice (0 = exact lattice).
 FreeFallMetrics measure_free_fall(double position_jitter_m);
 
