@@ -23,6 +23,7 @@ add_library(gsph_validation
   free_fall.cpp
   momentum.cpp
   convergence.cpp
+  stopping_rule.cpp
   density_solve_capture.cpp
   implicit_pressure.cpp
   filling_shapes.cpp

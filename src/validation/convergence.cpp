@@ -19,12 +19,7 @@ namespace gsph::validation {
 
 namespace {
 
-// The step at which the block (released 0.05 m above the floor, cases/convergence.json) hits the
-// floor: cold-started, both solves start above 10x their tolerance (0.25 % and 0.12 %).
-constexpr long kImpactStep = 103;
 constexpr long kPaperFrame = 120;  // the paper's Fig. 4 (one frame per step at dt = 1e-3 s)
-// 1e-6 of the paper's 0.01 %: both solves then take more than 50 iterations from the impact.
-constexpr double kTightTolerancePercent = 1e-8;
 // The round-off of the error measure: a rate's rounding (~1e-16 of its ~30 terms, ~1e-14 kg/m^3
 // at the impact's rates) against the compressed particles' errors at 1e-8 % (1e-6 kg/m^3 on
 // average) is ~1e-8 of a ratio; the floor is taken far above it.
@@ -46,20 +41,14 @@ int first_iteration_at_or_below(const sph::SolveReport& report, double tolerance
   return -1;
 }
 
-// The solve rerun on its captured inputs (deterministic: the step's own history) and the set of
-// particles still compressed at its end: the compression-only update acts on those alone, so once
-// that set stops changing the errors on it follow the linear iteration M = I - omega D^-1 A_CC.
+// The set of particles still compressed at the end of the solve: the compression-only update acts
+// on those alone, so once that set stops changing the errors on it follow the linear iteration
+// M = I - omega D^-1 A_CC.
 std::vector<char> compressed_at_end(const CapturedDensitySolve& c, const sim::CaseSettings& settings,
                                     bool divergence, sph::SolveReport& report) {
   ParticleSet fluid = c.fluid;
-  sph::SolveScratch scratch;
   const std::size_t n = fluid.size();
-  if (divergence)
-    report = sph::solve_divergence(fluid, c.pairs(), c.factor, c.dt_s, c.rest_density_kg_m3,
-                                   settings.solver.divergence, scratch);
-  else
-    report = sph::solve_density(fluid, c.pairs(), c.factor, c.dt_s, c.rest_density_kg_m3,
-                                settings.solver.density, scratch);
+  report = rerun_solve(c, settings, divergence, fluid);
   std::vector<double> rate(n);
   sph::compute_density_rate(fluid, c.pairs(), rate);
   std::vector<char> compressed(n);
@@ -115,13 +104,37 @@ void append_history(std::string& csv, const char* solve, const sph::SolveReport&
   }
 }
 
+}  // namespace
+
+sph::SolveReport rerun_solve(const CapturedDensitySolve& c, const sim::CaseSettings& settings,
+                             bool divergence, ParticleSet& fluid) {
+  sph::SolveScratch scratch;
+  if (divergence)
+    return sph::solve_divergence(fluid, c.pairs(), c.factor, c.dt_s, c.rest_density_kg_m3,
+                                 settings.solver.divergence, scratch);
+  return sph::solve_density(fluid, c.pairs(), c.factor, c.dt_s, c.rest_density_kg_m3,
+                            settings.solver.density, scratch);
+}
+
 sim::CaseSettings cold(sim::CaseSettings settings) {
   settings.solver.divergence.warm_start_factor = 0;
   settings.solver.density.warm_start_factor = 0;
   return settings;
 }
 
-}  // namespace
+sim::CaseSettings cold_and_tight(const sim::CaseSettings& settings) {
+  sim::CaseSettings tight = cold(settings);
+  tight.solver.divergence.max_divergence_error_percent = kTightTolerancePercent;
+  tight.solver.density.max_density_error_percent = kTightTolerancePercent;
+  return tight;
+}
+
+CapturedStep capture_cold_impact(sim::Simulation& simulation) {
+  while (simulation.step_count() < kImpactStep - 1) simulation.step();
+  sim::Simulation impact(cold_and_tight(simulation.settings()), ParticleSet{});
+  impact.restore_state(simulation.save_state());
+  return capture_next_step(impact);
+}
 
 ConvergenceMetrics measure_convergence() {
   const sim::CaseSettings settings = load_shipped_case("convergence");
@@ -131,15 +144,8 @@ ConvergenceMetrics measure_convergence() {
   m.tight_tolerance_percent = kTightTolerancePercent;
   m.divergence_tolerance_percent = settings.solver.divergence.max_divergence_error_percent;
   m.density_tolerance_percent = settings.solver.density.max_density_error_percent;
-  while (simulation.step_count() < kImpactStep - 1) simulation.step();
-  // The impact step from the same state with both warm starts off (BK17 Algorithms 2 and 3 from
-  // zero pressure) and both tolerances at 1e-8 %.
-  sim::CaseSettings tight = cold(settings);
-  tight.solver.divergence.max_divergence_error_percent = kTightTolerancePercent;
-  tight.solver.density.max_density_error_percent = kTightTolerancePercent;
-  sim::Simulation impact(tight, ParticleSet{});
-  impact.restore_state(simulation.save_state());
-  const CapturedStep captured = capture_next_step(impact);
+  const CapturedStep captured = capture_cold_impact(simulation);
+  const sim::CaseSettings tight = cold_and_tight(settings);
   m.density = analyse(captured.density, tight, false, m.density_tolerance_percent);
   m.divergence = analyse(captured.divergence, tight, true, m.divergence_tolerance_percent);
   // The case's own impact step (warm-started), for the record.

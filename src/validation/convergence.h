@@ -8,7 +8,9 @@
 
 #include "reference/jacobi_spectrum.h"
 #include "sph/solve_report.h"
+#include "sim/simulation.h"
 #include "validation/case_result.h"
+#include "validation/density_solve_capture.h"
 
 namespace gsph::validation {
 
@@ -32,6 +34,25 @@ struct ConvergenceMetrics {
   // The paper's frame 120, cold-started at the case's tolerances (reported).
   sph::SolveReport divergence_frame120, density_frame120;
 };
+
+// The step at which the block (released 0.05 m above the floor, cases/convergence.json) hits the
+// floor: cold-started, both solves start above 10x their tolerance (0.25 % and 0.12 %).
+constexpr long kImpactStep = 103;
+// 1e-6 of the paper's 0.01 %: both solves then take more than 50 iterations from the impact.
+constexpr double kTightTolerancePercent = 1e-8;
+
+// `settings` with both warm starts off (BK17 Algorithms 2 and 3 from zero pressure), and with both
+// tolerances at kTightTolerancePercent.
+sim::CaseSettings cold(sim::CaseSettings settings);
+sim::CaseSettings cold_and_tight(const sim::CaseSettings& settings);
+// Steps `simulation` (of cases/convergence.json) to just before the impact and captures the impact
+// step's two solves, cold-started at the tight tolerance.
+CapturedStep capture_cold_impact(sim::Simulation& simulation);
+
+// One of the captured solves rerun on its inputs, on `fluid` (a copy of c.fluid): deterministic,
+// the same iterates on every rerun.
+sph::SolveReport rerun_solve(const CapturedDensitySolve& c, const sim::CaseSettings& settings,
+                             bool divergence, ParticleSet& fluid);
 
 ConvergenceMetrics measure_convergence();
 CaseResult run_convergence(const CaseOptions& options);

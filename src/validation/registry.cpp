@@ -8,6 +8,7 @@
 #include "validation/filling_solid.h"
 #include "validation/implicit_pressure.h"
 #include "validation/convergence.h"
+#include "validation/stopping_rule.h"
 #include "validation/dam_break.h"
 #include "validation/fidelity_sphere.h"
 #include "validation/free_fall.h"
@@ -55,6 +56,8 @@ const std::vector<CaseEntry>& all_cases() {
        run_viscous_shear_wave},
       {"convergence", "per-iteration errors of both solves at step 120 (paper Fig. 4)",
        run_convergence},
+      {"stopping_rule", "both solves rerun at 40 tolerances stop where their tolerance says",
+       run_stopping_rule},
       {"implicit_pressure", "DFSPH density solve vs the assembled system solved by SuiteSparse",
        run_implicit_pressure},
       {"filling_solid", "internal filling of test shapes and the donut scene", run_filling_solid},

@@ -1,5 +1,5 @@
 // The fluid validation cases of docs/validation.md (free fall, momentum, solver convergence at
-// the impact, the Martin & Moyce dam break, the hydrostatic column) and the viscous shear wave: each
+// the impact, the solves' stopping rule, the Martin & Moyce dam break, the hydrostatic column) and the viscous shear wave: each
 // runs its case and judges every check against the limit table in src/validation/<case>.cpp,
 // where each limit states its source.
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include "validation/free_fall.h"
 #include "validation/hydrostatic.h"
 #include "validation/momentum.h"
+#include "validation/stopping_rule.h"
 #include "validation/viscous_shear_wave.h"
 
 namespace gsph::validation {
@@ -18,6 +19,7 @@ namespace {
 TEST(FluidCases, FreeFall) { expect_all_metrics_pass(run_free_fall({build_report_dir()})); }
 TEST(FluidCases, Momentum) { expect_all_metrics_pass(run_momentum({build_report_dir()})); }
 TEST(FluidCases, ConvergenceAtImpact) { expect_all_metrics_pass(run_convergence({build_report_dir()})); }
+TEST(FluidCases, StoppingRule) { expect_all_metrics_pass(run_stopping_rule({build_report_dir()})); }
 TEST(FluidCases, DamBreakMartinMoyce) { expect_all_metrics_pass(run_dam_break({build_report_dir()})); }
 // The configuration users run by default (cases/default.json) on the same experiment.
 TEST(FluidCases, DamBreakDefaultConfiguration) {
