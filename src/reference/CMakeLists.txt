@@ -5,6 +5,7 @@ add_library(gsph_reference
   direct_density_solve.cpp
   direct_divergence_solve.cpp
   factorization_workspace.cpp
+  independent_complementarity.cpp
   independent_system.cpp
   jacobi_spectrum.cpp
 )

@@ -94,7 +94,8 @@ IndependentSystem build_independent_system(const IndependentInput& in) {
     const Vec3& x = in.position_m[i];
     const Vec3& v = in.velocity_m_s[i];
     double rho = 0, rate = 0, magnitude = 0;
-    Vec3 own = Vec3::Zero();  // sum_j m_j gradW_ij + sum_b m_b gradW_ib
+    Vec3 own = Vec3::Zero();   // sum_j m_j gradW_ij
+    Vec3 wall = Vec3::Zero();  // sum_b m_b gradW_ib
     fluid.for_each_within(x, [&](std::size_t j, const Vec3& r, double d) {
       const double m = in.mass_kg[j];
       rho += m * cubic_spline_value(d, h);
@@ -117,11 +118,12 @@ IndependentSystem build_independent_system(const IndependentInput& in) {
       const Vec3 grad = cubic_spline_gradient_over_r(d, h) * r;
       rate += m * v.dot(grad);
       magnitude += std::abs(m * v.dot(grad));
-      own += m * grad;
+      wall += m * grad;
     });
+    const Vec3 pushed = own + in.boundary_pressure_factor * wall;
     for (int c = 0; c < 3; ++c) {
-      g_entries.emplace_back(3 * i + c, i, -own[c]);  // G_ii
-      d_entries.emplace_back(i, 3 * i + c, own[c]);   // D_ii
+      g_entries.emplace_back(3 * i + c, i, -pushed[c]);        // G_ii
+      d_entries.emplace_back(i, 3 * i + c, own[c] + wall[c]);  // D_ii
     }
     out.density_kg_m3[i] = rho;
     out.density_rate_kg_m3_s[i] = rate;
@@ -134,7 +136,8 @@ IndependentSystem build_independent_system(const IndependentInput& in) {
   out.system.A = SparseMatrix(D * G);
   out.system.diagonal = out.system.A.diagonal();
   // With the wall term carried once, A = -G^T G exactly when the masses are uniform (CHOLMOD).
-  out.system.symmetric = std::all_of(in.mass_kg.begin(), in.mass_kg.end(),
+  out.system.symmetric = in.boundary_pressure_factor == 1 &&
+                         std::all_of(in.mass_kg.begin(), in.mass_kg.end(),
                                      [&](double m) { return m == in.mass_kg.front(); });
   out.system.assembly_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -3,8 +3,10 @@
 // neighbour search (a hash of cells of the support radius), its own Akinci boundary volumes, its
 // own summation densities, density rates and assembly of G and A = D G (the formulas of
 // density_system.h). It shares with the solver only the particle state and the linear algebra.
-// The walls carry their own pressure term once (BoundaryPressure::own); the mirrored term is not
-// modelled.
+// The walls' pressure term carries q_i once (BoundaryPressure::own, Akinci 2012 Eq. 10) or, with
+// the mirrored wall pressure, boundary_pressure_factor = 2 times (p_b = p_i, Adami, Hu & Adams 2012
+// Eq. 27; its hydrostatic part is in v*): then G_ii changes, D does not, and A = D G is not
+// symmetric.
 #pragma once
 #include <span>
 #include <vector>
@@ -20,6 +22,7 @@ struct IndependentInput {
   std::span<const Vec3> boundary_position_m;  // Akinci 2012 boundary particles; may be empty
   double rest_density_kg_m3 = 1000;
   double support_radius_m = 0;  // h of the cubic spline
+  double boundary_pressure_factor = 1;  // 1: the walls' own term; 2: mirrored
 };
 
 struct IndependentSystem {

@@ -9,6 +9,7 @@
 #include "reference/direct_density_solve.h"
 #include "reference/complementarity.h"
 #include "reference/direct_solve.h"
+#include "reference/independent_complementarity.h"
 #include "reference/independent_system.h"
 #include "sph/density_solve.h"
 #include "sph/divergence_solve.h"
@@ -73,6 +74,10 @@ namespace {
 
 using reference::Vector;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
+// Converged DFSPH against the independent reference: 1e-6 for the iteration (check 3's limit
+// against its own direct solve) and 1e-6 for the two codes' difference, the latter not derived
+// (docs/validation.md#independent-reference).
+constexpr double kConvergedAgreement = 2e-6;
 
 struct OperatorCheck {
   double operator_difference = 0;  // max |A_mf e_k - A e_k| / max |A|
@@ -137,17 +142,21 @@ IterativeRun run_iterative(const CapturedDensitySolve& c, double tolerance_perce
 
 double relative_difference(const Vector& a, const Vector& b) { return (a - b).norm() / b.norm(); }
 
-// The reference's own active set: settled, and complementary to within the linear solve's 1e-10
-// residual plus 100 eps rho0 of round-off in the predicted error.
-void check_reference_active_set(const std::string& key, const reference::ComplementaritySolution& solution,
+// The reference's wall term from the case's settings (mirrored: p_b = p_i, so q_i twice), not from
+// the solver's pair tables, so that a wrong factor in the solver is seen.
+double reference_wall_factor(const CapturedDensitySolve& c) { return c.mirrored_wall_pressure ? 2.0 : 1.0; }
+
+// The reference's own active set: settled, and complementary to within 100 eps rho0 of round-off
+// in the predicted error plus 1e-10 |e0| for the linear solve.
+void check_reference_active_set(const std::string& key, const reference::IndependentComplementarity& solution,
                                 const Vector& initial_error, double rho0, const std::string& system,
                                 CaseResult& r) {
-  r.at_least(key + ".active_set_stable", solution.stable ? 1 : 0, 1,
-             "the reference's own active-set loop settles on the " + system +
+  r.at_least(key + ".active_set_stable", solution.stable && solution.factorized ? 1 : 0, 1,
+             "the reference's own active-set loop (Eigen SparseLU) settles on the " + system +
                  " system (docs/validation.md#independent-reference)");
   r.at_most(key + ".complementarity_residual_kg_m3", solution.complementarity_residual_kg_m3,
             1e-10 * initial_error.norm() + 100 * kEps * rho0,
-            "max |e_i| where q_i > 0 and max(e_i, 0) elsewhere: the linear solve's 1e-10 residual plus "
+            "max |e_i| where q_i > 0 and max(e_i, 0) elsewhere: 1e-10 of |e0| for the linear solve plus "
             "100 eps rho0 of round-off");
 }
 
@@ -172,8 +181,9 @@ void compare_divergence_with_independent_reference(const std::string& key,
   const double rho0 = c.rest_density_kg_m3;
   const sph::DivergenceSolveSettings defaults;
   auto build = [&](std::span<const Vec3> velocity) {
-    return reference::build_independent_system(
-        {c.fluid.position_m, velocity, c.fluid.mass_kg, c.boundary_position_m, rho0, c.support_radius_m});
+    return reference::build_independent_system({c.fluid.position_m, velocity, c.fluid.mass_kg,
+                                                c.boundary_position_m, rho0, c.support_radius_m,
+                                                reference_wall_factor(c)});
   };
   const reference::IndependentSystem system = build(c.fluid.velocity_m_s);
   std::vector<char> eligible(n);
@@ -184,12 +194,8 @@ void compare_divergence_with_independent_reference(const std::string& key,
     return e;
   };
   const Vector e0 = rate_error(system);
-  std::vector<char> start(n);
-  for (std::size_t i = 0; i < n; ++i) start[i] = e0[i] > 0;
-  reference::ComplementaritySettings loop;
-  loop.activation_error_kg_m3 = 1e-12 * rho0;
-  const reference::ComplementaritySolution solution =
-      reference::solve_complementarity(system.system, e0, c.dt_s, rho0, start, loop, &eligible);
+  const reference::IndependentComplementarity solution =
+      reference::solve_independent_complementarity(system.system.A, e0, c.dt_s, 1e-12 * rho0, &eligible);
   const std::string name = key + ".divergence";
   r.report(name + ".initial_error_percent", reference::average_compression_percent(e0, rho0),
            "average compressive dt Drho/Dt of the captured velocities, % of rho0");
@@ -221,20 +227,20 @@ void compare_divergence_with_independent_reference(const std::string& key,
            "compression-only update never lowers a stiffness)");
 }
 
-// The independent reference (reference/independent_system.h): its own pairs, densities, rates and
-// active set. Checked: its complementarity solution is exact; the error the default
-// compression-only DFSPH solve (the one users run) reports is the one the reference measures on
-// the velocities it leaves. Reported: the reference's q against the solver-assembled direct
-// solve and against both DFSPH updates. Only for the walls' own pressure term and uniform masses
-// (the reference assembles A = -G^T G).
+// The independent reference (reference/independent_system.h): its own pairs, densities, rates,
+// wall model and active-set loop (reference/independent_complementarity.h). Checked: its
+// complementarity solution is exact; the converged DFSPH stiffness (projected update at 1e-10 %)
+// is its solution; the error the default compression-only DFSPH solve (the one users run) reports
+// is the one the reference measures on the velocities it leaves. Reported: the reference's q
+// against the solver-assembled direct solve (when there is one) and against both DFSPH updates.
 void compare_with_independent_reference(const std::string& scene, const CapturedDensitySolve& c,
-                                        const Vector& direct_q, CaseResult& r) {
-  if (c.boundary_pressure_factor != 1 || !reference::has_uniform_masses(c.fluid)) return;
+                                        const Vector* direct_q, const Vector& converged_q, CaseResult& r) {
   const std::size_t n = c.fluid.size();
   const double rho0 = c.rest_density_kg_m3;
   auto independent_error = [&](std::span<const Vec3> velocity, reference::IndependentSystem* keep) {
     reference::IndependentSystem s = reference::build_independent_system(
-        {c.fluid.position_m, velocity, c.fluid.mass_kg, c.boundary_position_m, rho0, c.support_radius_m});
+        {c.fluid.position_m, velocity, c.fluid.mass_kg, c.boundary_position_m, rho0, c.support_radius_m,
+         reference_wall_factor(c)});
     const Vector e = s.density_kg_m3 + c.dt_s * s.density_rate_kg_m3_s -
                      Vector::Constant(static_cast<Eigen::Index>(n), rho0);
     if (keep != nullptr) *keep = std::move(s);
@@ -242,18 +248,21 @@ void compare_with_independent_reference(const std::string& scene, const Captured
   };
   reference::IndependentSystem system;
   const Vector e0 = independent_error(c.fluid.velocity_m_s, &system);
-  std::vector<char> start(n);
-  for (std::size_t i = 0; i < n; ++i) start[i] = e0[i] > 0;
-  reference::ComplementaritySettings loop;
-  loop.activation_error_kg_m3 = 1e-12 * rho0;  // as solver.pressure = direct (1e-10 % of rho0)
-  const reference::ComplementaritySolution solution =
-      reference::solve_complementarity(system.system, e0, c.dt_s, rho0, start, loop);
+  // Activation above the round-off of rho*: 1e-12 rho0, as solver.pressure = direct.
+  const reference::IndependentComplementarity solution =
+      reference::solve_independent_complementarity(system.system.A, e0, c.dt_s, 1e-12 * rho0);
   const std::string key = scene + ".independent";
   check_reference_active_set(key, solution, e0, rho0, "density", r);
-  r.report(key + ".active_set_iterations", solution.iterations, "factorisations, from the compressed particles");
+  r.report(key + ".active_set_iterations", solution.solves, "factorisations, from the compressed particles");
   r.report(key + ".active_particles", static_cast<double>(solution.active_particles), "q > 0");
-  r.report(key + ".q_vs_solver_direct_relative_difference", relative_difference(solution.q, direct_q),
-           "the same problem from the solver's pair tables (single-precision gradients) and its active set");
+  if (direct_q != nullptr)
+    r.report(key + ".q_vs_solver_direct_relative_difference", relative_difference(solution.q, *direct_q),
+             "the same problem from the solver's pair tables (single-precision gradients) and its active set");
+  r.at_most(key + ".q_vs_converged_dfsph_relative_difference", relative_difference(converged_q, solution.q),
+            kConvergedAgreement,
+            "the DFSPH projected update at 1e-10 % (the solver's code) against the reference's "
+            "solution: the iteration's own 1e-6 (check 3) plus the two codes' difference "
+            "(docs/validation.md#independent-reference)");
 
   // The default compression-only solve at the case's default tolerance, from q = 0.
   sph::DensitySolveSettings defaults;
@@ -352,7 +361,7 @@ void compare_on_scene(const std::string& scene, const CapturedDensitySolve& c, C
            relative_difference(Eigen::Map<const Vector>(looped.kappa_density.data(), n), direct.q),
            "active-set loop vs direct solve on the DFSPH set");
 
-  compare_with_independent_reference(scene, c, direct.q, r);
+  compare_with_independent_reference(scene, c, &direct.q, tight.q, r);
 
   // The tolerance ladder.
   double previous = std::numeric_limits<double>::infinity();
@@ -427,6 +436,8 @@ CaseResult run_implicit_pressure(const CaseOptions& options) {
         system, -e0 / (c.dt_s * c.dt_s), all, reference::DirectFactorization::umfpack_lu);
     r.at_most(key + ".nonuniform_mass.umfpack_relative_residual", lu.relative_residual, 1e-10,
               "check 4 (docs/validation.md#implicit_pressure) for the non-symmetric system");
+    // The independent reference on each boundary model: none, the walls' own term, mirrored.
+    compare_with_independent_reference(key, c, nullptr, run_iterative(c, 1e-10).q, r);
   }
   std::string csv = "scene,tolerance_percent,iterations,q_relative_error,density_error_percent\n";
   compare_on_scene("hydrostatic", capture_density_solve(scenes::hydrostatic_tank(),

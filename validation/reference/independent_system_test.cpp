@@ -13,6 +13,7 @@
 
 #include "reference/complementarity.h"
 #include "reference/density_system.h"
+#include "reference/independent_complementarity.h"
 #include "reference/independent_system.h"
 #include "sph/kernels.h"
 #include "validation/density_solve_capture.h"
@@ -120,6 +121,80 @@ TEST(IndependentSystem, ComplementaritySolutionHasNoCompressionAndNoTension) {
   EXPECT_GE(solution.q.minCoeff(), 0.0);
   // Exact up to the linear solve (relative residual <= 1e-10) and the round-off of rho*.
   EXPECT_LE(solution.complementarity_residual_kg_m3, 1e-10 * e0.norm() + 100 * 2.2e-16 * c.rest_density_kg_m3);
+}
+
+// The mirrored wall pressure: the reference's A (wall term twice in G, once in D) against the
+// solver's assembly of the same block, within the single-precision bound of the test above.
+TEST(IndependentSystem, AgreesWithTheSolverOnTheMirroredWallSystem) {
+  const validation::CapturedDensitySolve c = validation::capture_density_solve(
+      validation::implicit_pressure_scenes::jittered_block(true, sph::BoundaryPressure::mirrored_hydrostatic), 0);
+  ASSERT_EQ(c.boundary_pressure_factor, 2);
+  const IndependentInput input{c.fluid.position_m, c.fluid.velocity_m_s, c.fluid.mass_kg, c.boundary_position_m,
+                               c.rest_density_kg_m3, c.support_radius_m, 2.0};
+  const IndependentSystem mirrored = build_independent_system(input);
+  const SparseMatrix solver_A = assemble_density_system(c.fluid, c.pairs());
+  EXPECT_LE(max_abs(SparseMatrix(mirrored.system.A - solver_A)) / max_abs(solver_A), 2.4e-7);
+  EXPECT_FALSE(mirrored.system.symmetric);
+  // With the term once the system is another one (the walls push the first layer half as hard).
+  IndependentInput own = input;
+  own.boundary_pressure_factor = 1;
+  const IndependentSystem once = build_independent_system(own);
+  EXPECT_GT(max_abs(SparseMatrix(once.system.A - solver_A)) / max_abs(solver_A), 1e-3);
+  // D does not carry the factor: the density rates are the same.
+  EXPECT_EQ((once.density_rate_kg_m3_s - mirrored.density_rate_kg_m3_s).cwiseAbs().maxCoeff(), 0.0);
+}
+
+SparseMatrix dense_to_sparse(const Eigen::MatrixXd& m) { return m.sparseView(); }
+
+// The reference's own active-set loop on 2 x 2 systems solved by hand (e = e0 + A q, dt = 1).
+TEST(IndependentComplementarity, SolvesSystemsWorkedByHand) {
+  Eigen::MatrixXd A(2, 2);
+  A << -2, 1, 1, -2;
+  // Only particle 0 compressed and particle 1 stays expanded: q = (1/2, 0), e_1 = -3 + 1/2.
+  IndependentComplementarity s = solve_independent_complementarity(dense_to_sparse(A), Vector{{1, -3}}, 1, 0);
+  EXPECT_TRUE(s.stable);
+  EXPECT_NEAR(s.q[0], 0.5, 1e-14);
+  EXPECT_EQ(s.q[1], 0.0);
+  EXPECT_NEAR(s.error[1], -2.5, 1e-14);
+  // Particle 1 is compressed by particle 0's push and enters: q = (19/30, 8/30) solves both.
+  s = solve_independent_complementarity(dense_to_sparse(A), Vector{{1, -0.1}}, 1, 0);
+  EXPECT_TRUE(s.stable);
+  EXPECT_NEAR(s.q[0], 19.0 / 30, 1e-14);
+  EXPECT_NEAR(s.q[1], 8.0 / 30, 1e-14);
+  // Coupled the other way, both compressed: the joint solve gives q_1 < 0, so 1 leaves and
+  // q = (1/2, 0), e_1 = 0.1 - 1.5 / 2.
+  Eigen::MatrixXd B(2, 2);
+  B << -2, -1.5, -1.5, -2;
+  s = solve_independent_complementarity(dense_to_sparse(B), Vector{{1, 0.1}}, 1, 0);
+  EXPECT_TRUE(s.stable);
+  EXPECT_EQ(s.solves, 2);
+  EXPECT_NEAR(s.q[0], 0.5, 1e-14);
+  EXPECT_EQ(s.q[1], 0.0);
+  EXPECT_NEAR(s.error[1], -0.65, 1e-14);
+  EXPECT_LE(s.complementarity_residual_kg_m3, 1e-14);
+}
+
+// The two active-set loops (the reference's with Eigen SparseLU, the solver's with SuiteSparse)
+// find the same solution on the block in a box.
+TEST(IndependentComplementarity, AgreesWithTheSolversLoopOnABlockInABox) {
+  const Scene s = block_in_a_box();
+  const validation::CapturedDensitySolve& c = s.captured;
+  const std::size_t n = c.fluid.size();
+  const Vector e0 = s.independent.density_kg_m3 + c.dt_s * s.independent.density_rate_kg_m3_s -
+                    Vector::Constant(static_cast<Eigen::Index>(n), c.rest_density_kg_m3);
+  std::vector<char> start(n);
+  for (std::size_t i = 0; i < n; ++i) start[i] = e0[i] > 0;
+  ComplementaritySettings loop;
+  loop.activation_error_kg_m3 = 1e-12 * c.rest_density_kg_m3;
+  const ComplementaritySolution theirs =
+      solve_complementarity(s.independent.system, e0, c.dt_s, c.rest_density_kg_m3, start, loop);
+  const IndependentComplementarity ours = solve_independent_complementarity(
+      s.independent.system.A, e0, c.dt_s, 1e-12 * c.rest_density_kg_m3);
+  ASSERT_TRUE(theirs.stable);
+  ASSERT_TRUE(ours.stable);
+  EXPECT_EQ(ours.active_particles, theirs.active_particles);
+  // Two direct solves of the same system (relative residual 1e-10 each).
+  EXPECT_LE((ours.q - theirs.q).norm() / theirs.q.norm(), 1e-9);
 }
 
 }  // namespace
