@@ -9,7 +9,7 @@
 #
 # MUTANT: a .patch (first line "# description", then a git diff) or an .env file (first line
 # "# description", then VAR=value lines set for the tests); default: every file of
-# validation/mutants/{bugs,holdout,harmless}. --fast stops each test run at the first failure
+# validation/mutants/{bugs,holdout,graded,harmless}. --fast stops each test run at the first failure
 # (the report then names only that test). --smoke is CI's check that this script works: the three
 # entries of validation/mutants/smoke.txt, each with its own test selection and expected outcome;
 # exit 1 if one differs. Otherwise each entry's row replaces its old one in
@@ -74,7 +74,7 @@ if [ "$smoke" = 1 ]; then
     selection[validation/mutants/$file]=$regex
   done < validation/mutants/smoke.txt
 elif [ ${#mutants[@]} -eq 0 ]; then
-  for set in bugs holdout harmless; do
+  for set in bugs holdout graded harmless; do
     for f in validation/mutants/$set/*.patch validation/mutants/$set/*.env; do
       [ -e "$f" ] && mutants+=("$f")
     done

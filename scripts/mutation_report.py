@@ -16,6 +16,10 @@ SETS = [
     ("holdout", "Holdout bugs",
      "`validation/mutants/holdout/`: plausible bugs written after the list from the source alone, "
      "without looking at the tests, and never used to add or change a check"),
+    ("graded", "Graded bugs",
+     "`validation/mutants/graded/`: bugs of 1, 3 and 10 % (gravity, viscosity, kernel normalisation, "
+     "wall volume, both solves' tolerances, the time step), also measured by the gate "
+     "(results/gate.md)"),
     ("harmless", "Harmless changes",
      "`validation/mutants/harmless/`: changes a correct solver may make; every test must pass"),
 ]
