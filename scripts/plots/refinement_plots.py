@@ -1,7 +1,8 @@
 """Log-log plots of the refinement study (scripts/refinement.sh): for each case, every
-<case>_<quantity>.csv that `gsph validate --report` wrote, with its fitted power law
-and a line of the expected order through the finest point. The fitted and expected orders are
-read from the case's metrics (METRICS_JSONL), so the plot shows what the check judged.
+<case>_<quantity>.csv that `gsph validate --report` wrote, with a line of the expected order
+through the finest point, or, for an error that tends to a constant, the fitted model
+E_inf + C h^p and E_inf. Orders and models are read from the case's metrics (METRICS_JSONL), so
+the plot shows what the check judged.
 Usage: refinement_plots.py REPORT_DIR METRICS_JSONL OUT_DIR"""
 import argparse
 import glob
@@ -12,17 +13,23 @@ from plot_common import plt, read_rows, save
 
 
 def orders(metrics_jsonl):
-    """{(case, quantity): (fitted, expected, band)} from the `.fitted_order` checks."""
+    """{(case, quantity): ("order", fitted, expected, band) from a `.fitted_order` check, or
+    ("model", p, E_inf, None) from the error model's rows}."""
     found = {}
     with open(metrics_jsonl) as handle:
         for raw in handle:
             if not raw.strip():
                 continue
             case = json.loads(raw)
+            values = {m["name"]: m["value"] for m in case["metrics"]}
             for m in case["metrics"]:
                 if m["name"].endswith(".fitted_order") and m.get("comparison") == "near":
                     quantity = m["name"][: -len(".fitted_order")]
-                    found[(case["case"], quantity)] = (m["value"], m["target"], m["limit"])
+                    found[(case["case"], quantity)] = ("order", m["value"], m["target"], m["limit"])
+                if m["name"].endswith(".converged_error_bound"):
+                    quantity = m["name"][: -len(".converged_error_bound")]
+                    found[(case["case"], quantity)] = ("model", values.get(quantity + ".model_order"),
+                                                       values.get(quantity + ".extrapolated"), None)
     return found
 
 
@@ -35,13 +42,20 @@ def plot_case(case, paths, known, out_dir):
         h = [float(row[resolution_name]) for row in rows]
         e = [float(row[quantity]) for row in rows]
         line, = axes.loglog(h, e, "o-", label=quantity)
-        if (case, quantity) in known:
-            fitted, expected, band = known[(case, quantity)]
-            finest = min(range(len(h)), key=lambda i: h[i])
+        finest = min(range(len(h)), key=lambda i: h[i])
+        kind, first, second, band = known.get((case, quantity), (None, None, None, None))
+        if kind == "order":
             xs = [min(h), max(h)]
-            axes.loglog(xs, [e[finest] * (x / h[finest]) ** expected for x in xs], ":",
+            axes.loglog(xs, [e[finest] * (x / h[finest]) ** second for x in xs], ":",
                         color=line.get_color(),
-                        label="expected order %.3g ± %.2g (fitted %.3g)" % (expected, band, fitted))
+                        label="expected order %.3g ± %.2g (fitted %.3g)" % (second, band, first))
+        elif kind == "model" and first is not None and second is not None:
+            p, e_inf = first, second
+            c = (e[finest] - e_inf) / h[finest] ** p
+            xs = [min(h) + (max(h) - min(h)) * k / 50 for k in range(51)]
+            axes.loglog(xs, [e_inf + c * x ** p for x in xs], ":", color=line.get_color(),
+                        label="E_inf + C h^p: E_inf %.3g, p %.3g" % (e_inf, p))
+            axes.axhline(e_inf, color=line.get_color(), linewidth=0.6, linestyle="--")
         axes.set_xlabel(resolution_name)
     axes.set_ylabel("error")
     axes.set_title(case)

@@ -5,6 +5,7 @@ add_library(gsph_validation
   thin_sheet.cpp
   known_failure_pins.cpp
   ensemble.cpp
+  error_model.cpp
   baseline.cpp
   baseline_file.cpp
   case_ensemble.cpp

@@ -1,11 +1,13 @@
 #include "validation/refinement.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
 #include "io/atomic_file.h"
 #include "validation/ensemble.h"
+#include "validation/error_model.h"
 
 namespace gsph::validation {
 
@@ -38,6 +40,37 @@ double relative_noise_band(const std::vector<double>& values) {
   return noise_band_from_members(values) / mean;
 }
 
+namespace {
+
+// E_inf + C h^p through the three finest points (error_model.h). The bound on the converged error:
+// E_inf + its GCI + the noise at the finest point; where the model has no converging p (the
+// differences oscillate or do not shrink), the largest of the three errors + the noise instead.
+void add_error_model_rows(CaseResult& result, const RefinementStudy& study) {
+  const std::string k = study.quantity + ".";
+  result.report(k + "fitted_order", fitted_order(study.points),
+                "power-law slope, for the record: an error that tends to a constant has no order");
+  const ErrorModel model = fit_error_model(study.points);
+  const auto by_resolution = [](const RefinementPoint& a, const RefinementPoint& b) {
+    return a.resolution < b.resolution;
+  };
+  const double finest =
+      std::min_element(study.points.begin(), study.points.end(), by_resolution)->error;
+  double largest = 0;
+  for (const RefinementPoint& p : study.points) largest = std::max(largest, p.error);
+  const double noise = study.relative_noise * finest;
+  result.report(k + "model_converges", model.determined ? 1 : 0,
+                "1: E_inf + C h^p with p > 0 fits the three finest points (Celik et al. 2008)");
+  result.report(k + "model_order", model.order, "the observed p of E_inf + C h^p");
+  result.report(k + "extrapolated", model.extrapolated, "E_inf, Richardson from the finest pair");
+  result.report(k + "model_uncertainty", model.uncertainty, "Roache's GCI of the finest point, 1.25 |E1 - E2| / (r^p - 1)");
+  const double bound = model.determined ? model.extrapolated + model.uncertainty + noise : largest + noise;
+  result.at_most(k + "converged_error_bound", bound, study.converged_limit,
+                 "E_inf + GCI + the noise at the finest point (else the largest error + noise) within " +
+                     study.converged_limit_source + " (docs/validation.md#refinement)");
+}
+
+}  // namespace
+
 void add_refinement(CaseResult& result, const RefinementStudy& study, const std::string& report_dir) {
   std::ostringstream csv;
   csv << study.resolution_name << ',' << study.quantity << '\n' << std::setprecision(10);
@@ -48,10 +81,14 @@ void add_refinement(CaseResult& result, const RefinementStudy& study, const std:
     result.report(name.str(), p.error, "measured at this resolution");
     csv << p.resolution << ',' << p.error << '\n';
   }
-  result.near(study.quantity + ".fitted_order", fitted_order(study.points), study.expected_order,
-              study.band,
-              "expected: " + study.expected_source + "; band: " + study.band_source +
-                  " (docs/validation.md#refinement)");
+  if (std::isnan(study.converged_limit)) {
+    result.near(study.quantity + ".fitted_order", fitted_order(study.points), study.expected_order,
+                study.band,
+                "expected: " + study.expected_source + "; band: " + study.band_source +
+                    " (docs/validation.md#refinement)");
+  } else {
+    add_error_model_rows(result, study);
+  }
   if (!report_dir.empty())
     io::write_file_atomically(
         report_dir + "/" + result.name + "_" + study.quantity + ".csv", csv.str());

@@ -2,6 +2,7 @@
 // (error ~ resolution^order) and the check that it lies within a stated band of the order theory
 // expects (docs/validation.md#refinement).
 #pragma once
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,10 +35,17 @@ struct RefinementStudy {
   double band = 0;          // |fitted - expected| <= band
   std::string expected_source;  // why that order (theory)
   std::string band_source;      // where the band comes from
+  // An error that tends to a constant (SPH at a fixed h / 2r, a model error against an experiment):
+  // instead of the order, E_inf + its uncertainty (error_model.h) plus the measured noise
+  // relative_noise * E at the finest point must stay within converged_limit. NaN: the order check.
+  double converged_limit = std::numeric_limits<double>::quiet_NaN();
+  std::string converged_limit_source;
+  double relative_noise = 0;
 };
 
-// Adds one reported row per point, the fitted order as a check against the expected one, and
-// writes <report_dir>/<case>_<quantity>.csv (resolution,error) when report_dir is set.
+// Adds one reported row per point, the fitted order as a check against the expected one (or, with
+// a converged_limit, reported, and the error model's rows with its bound as the check), and writes
+// <report_dir>/<case>_<quantity>.csv (resolution,error) when report_dir is set.
 void add_refinement(CaseResult& result, const RefinementStudy& study, const std::string& report_dir);
 
 }  // namespace gsph::validation

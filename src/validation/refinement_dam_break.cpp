@@ -32,7 +32,7 @@ CaseResult run_refinement_dam_break(const CaseOptions& options) {
     }
   }
   auto finish = [&](RefinementStudy& study, const std::vector<double>& spread_sample,
-                    const std::string& quantity) {
+                    const std::string& quantity, double limit, const std::string& limit_source) {
     const double relative_band = relative_noise_band(spread_sample);
     study.quantity = quantity;
     study.resolution_name = "particle_radius_m";
@@ -42,12 +42,15 @@ CaseResult run_refinement_dam_break(const CaseOptions& options) {
         "0: the error against the experiment is set by the gate's opening and the experiment's "
         "scatter, not by the resolution, and SPH at a fixed h / 2r tends to a constant";
     study.band_source = "3 standard deviations over 3 starts at 20 across, carried through the fit";
+    study.converged_limit = limit;
+    study.converged_limit_source = limit_source;
+    study.relative_noise = relative_band;
     add_refinement(r, study, options.report_dir);
     r.report(quantity + ".relative_spread_at_20_across", relative_band,
              "3 sample standard deviations / mean, 3 starts");
   };
-  finish(front, front_at_20, "rms_relative_T_error_no_shift");
-  finish(height, height_at_20, "rms_H_error");
+  finish(front, front_at_20, "rms_relative_T_error_no_shift", 0.10, "the dam_break case's 10 %");
+  finish(height, height_at_20, "rms_H_error", 0.05, "the dam_break case's 0.05");
   return r;
 }
 

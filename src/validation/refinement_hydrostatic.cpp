@@ -45,6 +45,9 @@ CaseResult run_refinement_hydrostatic(const CaseOptions& options) {
       "kernel_moments) at every resolution, so the error tends to a constant";
   study.band_source = "3 standard deviations of the error over 3 starts at 10 across, carried "
                       "through the fit";
+  study.converged_limit = 2.0;
+  study.converged_limit_source = "the hydrostatic case's 2 % (its pressure check)";
+  study.relative_noise = relative_band;
   add_refinement(r, study, options.report_dir);
   r.report("pressure_l2_error_percent.relative_spread_at_10_across", relative_band,
            "3 sample standard deviations / mean, 3 starts");

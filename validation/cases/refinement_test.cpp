@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "validation/error_model.h"
 #include "validation/refinement.h"
 
 namespace gsph::validation {
@@ -43,7 +44,12 @@ TEST(Refinement, RelativeNoiseBandIsTheBandOverTheMean) {
 TEST(Refinement, RowsAreOnePerResolutionAndACheckOfTheOrder) {
   CaseResult r;
   r.name = "c";
-  RefinementStudy study{"err", "dt_s", power_law(1.2), 1.0, 0.1, "theory", "spread"};
+  RefinementStudy study;
+  study.quantity = "err";
+  study.resolution_name = "dt_s";
+  study.points = power_law(1.2);
+  study.expected_order = 1.0;
+  study.band = 0.1;
   add_refinement(r, study, "");
   ASSERT_EQ(r.metrics.size(), 5u);
   for (int i = 0; i < 4; ++i) EXPECT_TRUE(r.metrics[i].report_only);
@@ -56,6 +62,69 @@ TEST(Refinement, RowsAreOnePerResolutionAndACheckOfTheOrder) {
   CaseResult wide;
   add_refinement(wide, study, "");
   EXPECT_TRUE(wide.metrics[4].passed());
+}
+
+// E = E_inf + C h^p at uneven ratios (h = 1, 1.5, 2.5): the fit recovers p and E_inf, and the
+// GCI is 1.25 times the distance of the finest point from E_inf.
+TEST(ErrorModel, RecoversAnExactConstantPlusPowerLaw) {
+  for (double p : {0.5, 1.0, 2.0, 4.0}) {
+    std::vector<RefinementPoint> points;
+    for (double h : {2.5, 1.0, 1.5}) points.push_back({h, 6.5 + 0.8 * std::pow(h, p)});
+    const ErrorModel m = fit_error_model(points);
+    ASSERT_TRUE(m.determined) << p;
+    EXPECT_NEAR(m.order, p, 1e-9 * p) << p;
+    EXPECT_NEAR(m.extrapolated, 6.5, 1e-9) << p;
+    EXPECT_NEAR(m.uncertainty, 1.25 * 0.8, 1e-8) << p;
+  }
+}
+
+TEST(ErrorModel, NoConvergingOrderWhenTheDifferencesOscillateOrDoNotShrink) {
+  // Oscillating: E2 - E1 and E3 - E2 of opposite signs.
+  ErrorModel m = fit_error_model({{1, 5.0}, {2, 6.0}, {4, 5.5}});
+  EXPECT_TRUE(m.oscillatory);
+  EXPECT_FALSE(m.determined);
+  // Growing under refinement (E falls with h): differences of one sign but the model needs p < 0.
+  m = fit_error_model({{1, 5.0}, {2, 4.0}, {4, 3.5}});
+  EXPECT_FALSE(m.oscillatory);
+  EXPECT_FALSE(m.determined);
+  // Equal differences at equal ratios: p = 0, a straight line in ln h, no convergence.
+  m = fit_error_model({{1, 3.0}, {2, 4.0}, {4, 5.0}});
+  EXPECT_FALSE(m.determined);
+}
+
+TEST(Refinement, AnErrorThatTendsToAConstantIsJudgedByItsConvergedBound) {
+  RefinementStudy study;
+  study.quantity = "err";
+  study.resolution_name = "r_m";
+  for (double h : {4.0, 2.0, 1.0}) study.points.push_back({h, 6.0 + 2.0 * h * h});
+  study.converged_limit = 10;
+  study.converged_limit_source = "limit";
+  study.relative_noise = 0.1;
+  CaseResult r;
+  add_refinement(r, study, "");
+  const Metric& bound = r.metrics.back();
+  EXPECT_EQ(bound.name, "err.converged_error_bound");
+  // E_inf 6, GCI 1.25 * 2 = 2.5, noise 0.1 * 8 = 0.8.
+  EXPECT_NEAR(bound.value, 9.3, 1e-9);
+  EXPECT_TRUE(bound.passed());
+  for (const Metric& m : r.metrics) {
+    if (m.name == "err.fitted_order") {
+      EXPECT_TRUE(m.report_only);
+    }
+  }
+  // An error rising toward 9 under refinement: E_inf 9, GCI 1.25 * 0.5, noise 0.85: over the limit.
+  RefinementStudy rising = study;
+  rising.points = {{4.0, 7.0}, {2.0, 8.0}, {1.0, 8.5}};
+  CaseResult g;
+  add_refinement(g, rising, "");
+  EXPECT_NEAR(g.metrics.back().value, 9 + 0.625 + 0.85, 1e-9);
+  EXPECT_FALSE(g.metrics.back().passed());
+  // Differences that grow under refinement have no E_inf: the largest error + noise is judged.
+  RefinementStudy diverging = study;
+  diverging.points = {{4.0, 3.5}, {2.0, 4.0}, {1.0, 5.0}};
+  CaseResult d;
+  add_refinement(d, diverging, "");
+  EXPECT_NEAR(d.metrics.back().value, 5.0 + 0.5, 1e-12);
 }
 
 TEST(Refinement, StudiesRunOnlyWhenNamed) {
