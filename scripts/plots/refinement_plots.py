@@ -7,6 +7,7 @@ Usage: refinement_plots.py REPORT_DIR METRICS_JSONL OUT_DIR"""
 import argparse
 import glob
 import json
+import math
 import os
 
 from plot_common import plt, read_rows, save
@@ -33,6 +34,14 @@ def orders(metrics_jsonl):
     return found
 
 
+def is_number(value):
+    """A finite number (the metrics JSON writes a NaN as the string "nan")."""
+    try:
+        return math.isfinite(float(value))
+    except (TypeError, ValueError):
+        return False
+
+
 def plot_case(case, paths, known, out_dir):
     figure, axes = plt.subplots(figsize=(6, 4.5))
     for path in paths:
@@ -49,8 +58,8 @@ def plot_case(case, paths, known, out_dir):
             axes.loglog(xs, [e[finest] * (x / h[finest]) ** second for x in xs], ":",
                         color=line.get_color(),
                         label="expected order %.3g ± %.2g (fitted %.3g)" % (second, band, first))
-        elif kind == "model" and first is not None and second is not None:
-            p, e_inf = first, second
+        elif kind == "model" and is_number(first) and is_number(second):
+            p, e_inf = float(first), float(second)
             c = (e[finest] - e_inf) / h[finest] ** p
             xs = [min(h) + (max(h) - min(h)) * k / 50 for k in range(51)]
             axes.loglog(xs, [e_inf + c * x ** p for x in xs], ":", color=line.get_color(),
