@@ -62,6 +62,13 @@ Scene block_in_a_box() {
   return s;
 }
 
+// The reference's predicted error rho + dt D v* - rho0 of the captured state.
+Vector predicted_error(const Scene& s) {
+  const std::size_t n = s.captured.fluid.size();
+  return s.independent.density_kg_m3 + s.captured.dt_s * s.independent.density_rate_kg_m3_s -
+         Vector::Constant(static_cast<Eigen::Index>(n), s.captured.rest_density_kg_m3);
+}
+
 std::string short_number(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3g", x);
@@ -110,8 +117,7 @@ TEST(IndependentSystem, ComplementaritySolutionHasNoCompressionAndNoTension) {
   const Scene s = block_in_a_box();
   const validation::CapturedDensitySolve& c = s.captured;
   const std::size_t n = c.fluid.size();
-  const Vector e0 = s.independent.density_kg_m3 + c.dt_s * s.independent.density_rate_kg_m3_s -
-                    Vector::Constant(static_cast<Eigen::Index>(n), c.rest_density_kg_m3);
+  const Vector e0 = predicted_error(s);
   std::vector<char> start(n, 1);
   const ComplementaritySolution solution =
       solve_complementarity(s.independent.system, e0, c.dt_s, c.rest_density_kg_m3, start, {});
@@ -180,8 +186,7 @@ TEST(IndependentComplementarity, AgreesWithTheSolversLoopOnABlockInABox) {
   const Scene s = block_in_a_box();
   const validation::CapturedDensitySolve& c = s.captured;
   const std::size_t n = c.fluid.size();
-  const Vector e0 = s.independent.density_kg_m3 + c.dt_s * s.independent.density_rate_kg_m3_s -
-                    Vector::Constant(static_cast<Eigen::Index>(n), c.rest_density_kg_m3);
+  const Vector e0 = predicted_error(s);
   std::vector<char> start(n);
   for (std::size_t i = 0; i < n; ++i) start[i] = e0[i] > 0;
   ComplementaritySettings loop;
